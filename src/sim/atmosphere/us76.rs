@@ -1,0 +1,100 @@
+//! US Standard Atmosphere 1976 (NOAA-S/T 76-1562).
+//!
+//! 0–86 km: the standard's layer model in geopotential altitude (linear molecular-temperature
+//! segments, hydrostatic pressure), with the molecular-weight ratio M/M0 of its Table 8 between
+//! 80 and 86 km for the kinetic temperature. Above 86 km the standard's diffusive upper model is
+//! represented by a table generated from an independent implementation of it
+//! (`data/atmospheres/us76-upper.dat`, see `data/README.md`), interpolated in log density.
+
+use std::sync::OnceLock;
+
+use super::{AirState, AtmosphereTable};
+
+/// Standard gravity (m/s²).
+const G0: f64 = 9.80665;
+/// Universal gas constant as the standard defines it (J/(mol K)).
+const R_STAR: f64 = 8.31432;
+/// Sea-level mean molecular weight (kg/mol).
+const M0: f64 = 28.9644e-3;
+/// Effective Earth radius for geopotential altitude (m).
+const R0: f64 = 6_356_766.0;
+/// Ratio of specific heats for the speed of sound.
+const GAMMA: f64 = 1.4;
+/// Sea-level pressure (Pa).
+const P_SEA_LEVEL: f64 = 101_325.0;
+/// Top of the layer model in geometric altitude (m); 84.852 km geopotential.
+const LAYER_MODEL_TOP_M: f64 = 86_000.0;
+
+/// Layer bases: geopotential altitude (m), molecular temperature (K), lapse rate (K/m).
+const LAYERS: [(f64, f64, f64); 7] = [
+    (0.0, 288.15, -6.5e-3),
+    (11_000.0, 216.65, 0.0),
+    (20_000.0, 216.65, 1.0e-3),
+    (32_000.0, 228.65, 2.8e-3),
+    (47_000.0, 270.65, 0.0),
+    (51_000.0, 270.65, -2.8e-3),
+    (71_000.0, 214.65, -2.0e-3),
+];
+
+/// M/M0 from 80 to 86 km geometric altitude in 0.5 km steps (the standard's Table 8).
+const MOLECULAR_WEIGHT_RATIO: [f64; 13] = [
+    1.000000, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870, 0.999829, 0.999786,
+    0.999741, 0.999694, 0.999641, 0.999579,
+];
+
+/// Pressure (Pa) at each layer base, integrated from sea level with the hydrostatic equation.
+fn base_pressures() -> &'static [f64; 7] {
+    static P: OnceLock<[f64; 7]> = OnceLock::new();
+    P.get_or_init(|| {
+        let mut p = [P_SEA_LEVEL; 7];
+        for i in 1..7 {
+            let (hb, tb, l) = LAYERS[i - 1];
+            p[i] = layer_pressure(p[i - 1], tb, l, LAYERS[i].0 - hb);
+        }
+        p
+    })
+}
+
+/// Hydrostatic pressure `dh` metres (geopotential) above a base at `pb`, `tb` with lapse `l`.
+fn layer_pressure(pb: f64, tb: f64, l: f64, dh: f64) -> f64 {
+    let k = G0 * M0 / R_STAR;
+    if l == 0.0 {
+        pb * (-k * dh / tb).exp()
+    } else {
+        pb * (tb / (tb + l * dh)).powf(k / l)
+    }
+}
+
+fn upper_table() -> &'static AtmosphereTable {
+    static T: OnceLock<AtmosphereTable> = OnceLock::new();
+    T.get_or_init(|| {
+        AtmosphereTable::parse(include_str!("../../../data/atmospheres/us76-upper.dat"))
+            .expect("the vendored US76 upper table parses (tested)")
+    })
+}
+
+/// US Standard Atmosphere 1976 at geometric altitude `alt_m` (m, ≥ 0).
+pub fn us76(alt_m: f64) -> AirState {
+    if alt_m > LAYER_MODEL_TOP_M {
+        return upper_table().at(alt_m);
+    }
+    let h = R0 * alt_m / (R0 + alt_m);
+    let i = LAYERS.partition_point(|l| l.0 <= h).clamp(1, 7) - 1;
+    let (hb, tb, l) = LAYERS[i];
+    let tm = tb + l * (h - hb);
+    let p = layer_pressure(base_pressures()[i], tb, l, h - hb);
+    let ratio = if alt_m > 80_000.0 {
+        let x = (alt_m - 80_000.0) / 500.0;
+        let j = (x.floor() as usize).min(11);
+        let f = x - j as f64;
+        MOLECULAR_WEIGHT_RATIO[j] + f * (MOLECULAR_WEIGHT_RATIO[j + 1] - MOLECULAR_WEIGHT_RATIO[j])
+    } else {
+        1.0
+    };
+    AirState {
+        density_kg_m3: p * M0 / (R_STAR * tm),
+        pressure_pa: p,
+        temperature_k: tm * ratio,
+        speed_of_sound_m_s: (GAMMA * R_STAR * tm / M0).sqrt(),
+    }
+}

@@ -1,0 +1,205 @@
+//! The equations of motion: the spherical rotating-planet system of the lecture notes (and its
+//! particular cases), and an independent Cartesian inertial formulation.
+//!
+//! Spherical form (DESIGN.md), with D, L, T accelerations, gravity g_d down and g_n north:
+//! ```text
+//! ṙ = V sin γ
+//! λ̇ = V cos γ sin ψ / (r cos φ)
+//! φ̇ = V cos γ cos ψ / r
+//! V̇ = T cos ε − D − g_d sin γ + g_n cos γ cos ψ + ω² r cos φ (sin γ cos φ − cos γ sin φ cos ψ)
+//! γ̇ = [(L + T sin ε) cos σ + (V²/r − g_d) cos γ − g_n sin γ cos ψ] / V + 2ω cos φ sin ψ
+//!      + ω² r cos φ (cos γ cos φ + sin γ sin φ cos ψ) / V
+//! ψ̇ = [(L + T sin ε) sin σ / cos γ + (V²/r) cos γ sin ψ tan φ − g_n sin ψ / cos γ] / V
+//!      − 2ω (tan γ cos φ cos ψ − sin φ) + ω² r sin φ cos φ sin ψ / (V cos γ)
+//! ṁ = −T / (Isp g0),   Q̇ = q_conv
+//! ```
+//! The flat form keeps ṙ, V̇ and γ̇ without V²/r and the rotation, with λ, φ the east and north
+//! distances over R. The Cartesian form integrates Newton's law in the inertial frame.
+
+use nalgebra::Vector3;
+
+use super::forces::FlightConditions;
+use super::gravity;
+use super::state::{STATE_DIM, SphericalState, StateVector, rotate_z};
+use super::world::{PlanetModel, World};
+
+/// Which set of state variables and equations is integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Formulation {
+    /// `[r, λ, φ, V, γ, ψ, m, Q]` with the spherical equations (rotating or not, per the model).
+    Spherical,
+    /// `[R + h, x/R, y/R, V, γ, ψ, m, Q]` with the flat non-rotating equations.
+    Flat,
+    /// `[x, y, z, vx, vy, vz, m, Q]`, Newton's law in the inertial frame.
+    Cartesian,
+}
+
+impl Formulation {
+    /// The natural formulation of a planet model.
+    pub fn for_model(model: PlanetModel) -> Self {
+        match model {
+            PlanetModel::Flat => Formulation::Flat,
+            PlanetModel::Rotating | PlanetModel::NonRotating => Formulation::Spherical,
+        }
+    }
+}
+
+/// One instant seen in the lecture notes' variables, with the flight conditions there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Observation {
+    /// Time since start (s).
+    pub t_s: f64,
+    /// Planet-relative state.
+    pub state: SphericalState,
+    /// Altitude above the reference sphere (m).
+    pub alt_m: f64,
+    /// Flight conditions.
+    pub conditions: FlightConditions,
+}
+
+impl World {
+    /// Time derivative of the state vector `y` at time `t_s` in the formulation `f`.
+    pub fn derivative(&self, f: Formulation, t_s: f64, y: &StateVector) -> StateVector {
+        match f {
+            Formulation::Spherical => self.spherical_derivative(t_s, y),
+            Formulation::Flat => self.flat_derivative(t_s, y),
+            Formulation::Cartesian => self.cartesian_derivative(t_s, y),
+        }
+    }
+
+    /// The planet-relative state and flight conditions of `y` at `t_s` in formulation `f`.
+    pub fn observe(&self, f: Formulation, t_s: f64, y: &StateVector) -> Observation {
+        let state = match f {
+            Formulation::Spherical | Formulation::Flat => SphericalState::from_vector(y),
+            Formulation::Cartesian => SphericalState::from_cartesian(y, t_s, self.omega_rad_s()),
+        };
+        let alt_m = state.r_m - self.planet.radius_m;
+        Observation {
+            t_s,
+            state,
+            alt_m,
+            conditions: self.conditions(t_s, alt_m, state.speed_m_s, state.mass_kg),
+        }
+    }
+
+    fn spherical_derivative(&self, t_s: f64, y: &StateVector) -> StateVector {
+        let s = SphericalState::from_vector(y);
+        let (r, v) = (s.r_m, s.speed_m_s);
+        let c = self.conditions(t_s, r - self.planet.radius_m, v, s.mass_kg);
+        let g = gravity::local(self.gravity, &self.planet, r, s.lat_rad);
+        let w = self.omega_rad_s();
+        let (sg, cg) = s.flight_path_rad.sin_cos();
+        let (sp, cp) = s.lat_rad.sin_cos();
+        let (ss, cs) = s.heading_rad.sin_cos();
+        let (se, ce) = c.thrust_angle_rad.sin_cos();
+        let (sb, cb) = c.bank_rad.sin_cos();
+        let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
+        let w2r = w * w * r;
+
+        let v_dot = c.thrust_m_s2 * ce - c.drag_m_s2 - g.down_m_s2 * sg
+            + g.north_m_s2 * cg * cs
+            + w2r * cp * (sg * cp - cg * sp * cs);
+        let gamma_dot = (normal * cb + (v * v / r - g.down_m_s2) * cg - g.north_m_s2 * sg * cs) / v
+            + 2.0 * w * cp * ss
+            + w2r * cp * (cg * cp + sg * sp * cs) / v;
+        let psi_dot = (normal * sb / cg + v * v / r * cg * ss * (sp / cp)
+            - g.north_m_s2 * ss / cg)
+            / v
+            - 2.0 * w * ((sg / cg) * cp * cs - sp)
+            + w2r * sp * cp * ss / (v * cg);
+        StateVector::from([
+            v * sg,
+            v * cg * ss / (r * cp),
+            v * cg * cs / r,
+            v_dot,
+            gamma_dot,
+            psi_dot,
+            -c.mass_flow_kg_s,
+            c.heat_flux_w_m2,
+        ])
+    }
+
+    fn flat_derivative(&self, t_s: f64, y: &StateVector) -> StateVector {
+        let s = SphericalState::from_vector(y);
+        let big_r = self.planet.radius_m;
+        let v = s.speed_m_s;
+        let c = self.conditions(t_s, s.r_m - big_r, v, s.mass_kg);
+        let g = gravity::local(self.gravity, &self.planet, s.r_m, 0.0).down_m_s2;
+        let (sg, cg) = s.flight_path_rad.sin_cos();
+        let (ss, cs) = s.heading_rad.sin_cos();
+        let (se, ce) = c.thrust_angle_rad.sin_cos();
+        let (sb, cb) = c.bank_rad.sin_cos();
+        let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
+        // In vertical flight the heading is undefined and a side force cannot turn it: hold it.
+        let psi_dot = if cg.abs() > 1e-12 {
+            normal * sb / (v * cg)
+        } else {
+            0.0
+        };
+        StateVector::from([
+            v * sg,
+            v * cg * ss / big_r,
+            v * cg * cs / big_r,
+            c.thrust_m_s2 * ce - c.drag_m_s2 - g * sg,
+            (normal * cb - g * cg) / v,
+            psi_dot,
+            -c.mass_flow_kg_s,
+            c.heat_flux_w_m2,
+        ])
+    }
+
+    fn cartesian_derivative(&self, t_s: f64, y: &StateVector) -> StateVector {
+        let pos = Vector3::new(y[0], y[1], y[2]);
+        let vel = Vector3::new(y[3], y[4], y[5]);
+        let mass = y[6];
+        let omega = Vector3::new(0.0, 0.0, self.omega_rad_s());
+        let w = vel - omega.cross(&pos);
+        let speed = w.norm();
+        let r = pos.norm();
+        let c = self.conditions(t_s, r - self.planet.radius_m, speed, mass);
+        let up = pos / r;
+        let mut accel = gravity::cartesian(self.gravity, &self.planet, &pos);
+        if speed > 0.0 {
+            let along = w / speed;
+            let lift0 = lift_reference(&up, &along, t_s, self.omega_rad_s(), &pos);
+            let side = along.cross(&lift0);
+            let (sb, cb) = c.bank_rad.sin_cos();
+            let normal_dir = lift0 * cb + side * sb;
+            let (se, ce) = c.thrust_angle_rad.sin_cos();
+            accel += along * (c.thrust_m_s2 * ce - c.drag_m_s2)
+                + normal_dir * (c.lift_m_s2 + c.thrust_m_s2 * se);
+        }
+        let mut d = StateVector::zeros();
+        d.fixed_rows_mut::<3>(0).copy_from(&vel);
+        d.fixed_rows_mut::<3>(3).copy_from(&accel);
+        d[STATE_DIM - 2] = -c.mass_flow_kg_s;
+        d[STATE_DIM - 1] = c.heat_flux_w_m2;
+        d
+    }
+}
+
+/// The lift direction at zero bank: the local up direction made perpendicular to the airspeed
+/// direction `along`. In exactly vertical flight it is undefined; local North (rotated into the
+/// inertial frame) stands in for it, which keeps the force model continuous in the limit of a
+/// heading of 0.
+fn lift_reference(
+    up: &Vector3<f64>,
+    along: &Vector3<f64>,
+    t_s: f64,
+    omega_rad_s: f64,
+    pos: &Vector3<f64>,
+) -> Vector3<f64> {
+    let l = up - along * up.dot(along);
+    let n = l.norm();
+    if n > 1e-12 {
+        return l / n;
+    }
+    let pr = rotate_z(pos, -omega_rad_s * t_s);
+    let r = pr.norm();
+    let (sp, cp) = ((pr.z / r), (pr.x.hypot(pr.y) / r));
+    let lon = pr.y.atan2(pr.x);
+    let north = Vector3::new(-sp * lon.cos(), -sp * lon.sin(), cp);
+    let north_i = rotate_z(&north, omega_rad_s * t_s);
+    let l = north_i - along * north_i.dot(along);
+    l / l.norm()
+}

@@ -1,0 +1,27 @@
+//! The simulation core: point-mass equations of motion over a spherical rotating planet (and
+//! the lecture notes' particular cases), planets, atmospheres, vehicles, integrators with
+//! events, heating, the closed-form theory, scenarios and trajectories.
+//!
+//! f64 and SI units throughout; no graphics, no I/O, no threads, no clock (it also runs in the
+//! browser as WebAssembly).
+
+pub mod atmosphere;
+pub mod dynamics;
+pub mod forces;
+pub mod gravity;
+pub mod heating;
+pub mod integrate;
+pub mod planet;
+pub mod propagate;
+pub mod propulsion;
+pub mod roots;
+pub mod scenario;
+pub mod state;
+pub mod theory;
+pub mod trajectory;
+pub mod units;
+pub mod vehicle;
+pub mod world;
+
+pub use scenario::{PRESETS, Preset, Scenario, ScenarioError, preset};
+pub use trajectory::{StopReason, Trajectory};

@@ -1,0 +1,389 @@
+//! Propagation: integrates a scenario from its start until a stop condition, locating events on
+//! the continuous output, and summarises the peaks.
+
+use super::dynamics::{Formulation, Observation};
+use super::integrate::{Integrator, Method, Step};
+use super::roots::{find_max, find_root};
+use super::state::{SphericalState, StateVector};
+use super::trajectory::{Event, EventKind, Peak, Sample, Segment, StopReason, Summary, Trajectory};
+use super::units::G0_M_S2;
+use super::world::World;
+
+/// When a run stops (ground impact always stops it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StopConditions {
+    /// Stop when the altitude falls to this value (m).
+    pub altitude_m: Option<f64>,
+    /// Stop when the speed falls to this value (m/s).
+    pub speed_m_s: Option<f64>,
+    /// Stop at this time (s).
+    pub time_s: f64,
+    /// Stop after this many integration steps.
+    pub max_steps: usize,
+    /// Stop when the vehicle climbs back through the start altitude (entry interface), for
+    /// runs that start descending into an atmosphere.
+    pub skip_out: bool,
+}
+
+/// Below this |cos γ| or |cos φ| the spherical equations (1/cos γ, tan φ) are abandoned for the
+/// Cartesian form: within 0.057° of vertical flight or of a pole.
+const SINGULARITY_COS: f64 = 1e-3;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Direction {
+    Down,
+    Up,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct EventSpec {
+    kind: EventKind,
+    quantity: fn(&Observation) -> f64,
+    target: f64,
+    direction: Direction,
+    stops: Option<fn() -> StopReason>,
+}
+
+impl EventSpec {
+    fn value(&self, o: &Observation) -> f64 {
+        (self.quantity)(o) - self.target
+    }
+
+    fn crossed(&self, g0: f64, g1: f64) -> bool {
+        match self.direction {
+            Direction::Down => g0 > 0.0 && g1 <= 0.0,
+            Direction::Up => g0 < 0.0 && g1 >= 0.0,
+        }
+    }
+}
+
+fn altitude(o: &Observation) -> f64 {
+    o.alt_m
+}
+fn speed(o: &Observation) -> f64 {
+    o.state.speed_m_s
+}
+fn flight_path(o: &Observation) -> f64 {
+    o.state.flight_path_rad
+}
+
+/// Typical magnitudes of the state variables, for absolute tolerances.
+fn scales(f: Formulation, world: &World, mass_kg: f64) -> StateVector {
+    let r = world.planet.radius_m;
+    match f {
+        Formulation::Spherical | Formulation::Flat => {
+            StateVector::from([r, 1.0, 1.0, 1.0e3, 1.0, 1.0, mass_kg, 1.0e6])
+        }
+        Formulation::Cartesian => StateVector::from([r, r, r, 1.0e3, 1.0e3, 1.0e3, mass_kg, 1.0e6]),
+    }
+}
+
+/// Builds the output sample of an observation (`start` gives the downrange origin).
+pub(crate) fn sample_of(world: &World, f: Formulation, o: &Observation, start: &SphericalState) -> Sample {
+    let s = &o.state;
+    let big_r = world.planet.radius_m;
+    let (lon, downrange) = match f {
+        Formulation::Flat => (
+            s.lon_rad,
+            big_r * (s.lon_rad - start.lon_rad).hypot(s.lat_rad - start.lat_rad),
+        ),
+        Formulation::Spherical | Formulation::Cartesian => {
+            let lon = (s.lon_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            // Haversine central angle.
+            let dphi = s.lat_rad - start.lat_rad;
+            let dlam = s.lon_rad - start.lon_rad;
+            let a = (dphi / 2.0).sin().powi(2)
+                + start.lat_rad.cos() * s.lat_rad.cos() * (dlam / 2.0).sin().powi(2);
+            (lon, big_r * 2.0 * a.sqrt().min(1.0).asin())
+        }
+    };
+    let c = &o.conditions;
+    Sample {
+        t_s: o.t_s,
+        alt_m: o.alt_m,
+        speed_m_s: s.speed_m_s,
+        flight_path_rad: s.flight_path_rad,
+        heading_rad: s.heading_rad,
+        lat_rad: s.lat_rad,
+        lon_rad: lon,
+        downrange_m: downrange,
+        mach: c.mach,
+        density_kg_m3: c.air.density_kg_m3,
+        dynamic_pressure_pa: c.dynamic_pressure_pa,
+        deceleration_g: c.sensed_acceleration_m_s2() / G0_M_S2,
+        heat_flux_w_m2: c.heat_flux_w_m2,
+        heat_load_j_m2: s.heat_load_j_m2,
+        mass_kg: s.mass_kg,
+    }
+}
+
+/// Integrates from `start` (planet-relative, at t = 0) with `method` until a stop condition.
+pub fn propagate(
+    name: &str,
+    world: &World,
+    start: &SphericalState,
+    stop: &StopConditions,
+    method: Method,
+) -> Trajectory {
+    let mut form = Formulation::for_model(world.model);
+    let mut y = start.to_vector();
+    let mut t = 0.0;
+    let mut ig = Integrator::new(method, scales(form, world, start.mass_kg));
+
+    let mut specs = vec![EventSpec {
+        kind: EventKind::GroundImpact,
+        quantity: altitude,
+        target: 0.0,
+        direction: Direction::Down,
+        stops: Some(|| StopReason::GroundImpact),
+    }];
+    if let Some(h) = stop.altitude_m {
+        specs.push(EventSpec {
+            kind: EventKind::AltitudeReached,
+            quantity: altitude,
+            target: h,
+            direction: Direction::Down,
+            stops: Some(|| StopReason::AltitudeReached),
+        });
+    }
+    if let Some(v) = stop.speed_m_s {
+        specs.push(EventSpec {
+            kind: EventKind::SpeedReached,
+            quantity: speed,
+            target: v,
+            direction: Direction::Down,
+            stops: Some(|| StopReason::SpeedReached),
+        });
+    }
+    let start_alt_m = start.r_m - world.planet.radius_m;
+    let has_air = world.atmosphere.at(0.0).density_kg_m3 > 0.0;
+    if stop.skip_out && has_air && start.flight_path_rad < 0.0 {
+        specs.push(EventSpec {
+            kind: EventKind::SkipOut,
+            quantity: altitude,
+            target: start_alt_m,
+            direction: Direction::Up,
+            stops: Some(|| StopReason::SkipOut),
+        });
+    }
+    for (kind, direction) in [(EventKind::Apoapsis, Direction::Down), (EventKind::Periapsis, Direction::Up)] {
+        specs.push(EventSpec {
+            kind,
+            quantity: flight_path,
+            target: 0.0,
+            direction,
+            stops: None,
+        });
+    }
+
+    let mut obs = world.observe(form, t, &y);
+    let mut g_prev: Vec<f64> = specs.iter().map(|s| s.value(&obs)).collect();
+    let mut samples = vec![sample_of(world, form, &obs, start)];
+    let mut segments: Vec<Segment> = Vec::new();
+    let mut events: Vec<Event> = Vec::new();
+    let t_end_tol = 1e-12 * stop.time_s.max(1.0);
+
+    let stop_reason = loop {
+        if t >= stop.time_s - t_end_tol {
+            break StopReason::TimeLimit;
+        }
+        if segments.len() >= stop.max_steps {
+            break StopReason::StepLimit;
+        }
+        if form == Formulation::Spherical
+            && (obs.state.flight_path_rad.cos().abs() < SINGULARITY_COS
+                || obs.state.lat_rad.cos().abs() < SINGULARITY_COS)
+        {
+            y = obs.state.to_cartesian(t, world.omega_rad_s());
+            form = Formulation::Cartesian;
+            ig.reset(scales(form, world, start.mass_kg));
+            events.push(Event {
+                kind: EventKind::SwitchedToCartesian,
+                t_s: t,
+                alt_m: obs.alt_m,
+                speed_m_s: obs.state.speed_m_s,
+            });
+        }
+        let rhs = |tt: f64, yy: &StateVector| world.derivative(form, tt, yy);
+        let step = match ig.step(&rhs, t, &y, stop.time_s - t) {
+            Ok(s) => s,
+            Err(e) => break StopReason::IntegrationFailure(e.to_string()),
+        };
+        let obs1 = world.observe(form, step.t1_s(), &step.y1);
+        let g1: Vec<f64> = specs.iter().map(|s| s.value(&obs1)).collect();
+
+        // Every crossing in this step, located on the continuous output, earliest first.
+        let mut crossings: Vec<(f64, usize)> = Vec::new();
+        for (k, spec) in specs.iter().enumerate() {
+            if spec.crossed(g_prev[k], g1[k]) {
+                let g = |tt: f64| spec.value(&world.observe(form, tt, &step.at(tt)));
+                let tol = 1e-13 * step.t1_s().abs().max(1.0);
+                if let Some(tr) = find_root(g, step.t0_s, step.t1_s(), tol) {
+                    crossings.push((tr, k));
+                }
+            }
+        }
+        crossings.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut stopped = None;
+        for &(tr, k) in &crossings {
+            let spec = &specs[k];
+            if let Some(reason) = spec.stops {
+                let (te, ye) = land_on_event(world, form, &mut ig, &step, spec, tr);
+                let o = world.observe(form, te, &ye);
+                events.push(Event {
+                    kind: spec.kind,
+                    t_s: te,
+                    alt_m: o.alt_m,
+                    speed_m_s: o.state.speed_m_s,
+                });
+                samples.push(sample_of(world, form, &o, start));
+                stopped = Some(reason());
+                break;
+            }
+            let o = world.observe(form, tr, &step.at(tr));
+            events.push(Event {
+                kind: spec.kind,
+                t_s: tr,
+                alt_m: o.alt_m,
+                speed_m_s: o.state.speed_m_s,
+            });
+        }
+        t = step.t1_s();
+        y = step.y1;
+        segments.push(Segment {
+            formulation: form,
+            step,
+        });
+        if let Some(r) = stopped {
+            break r;
+        }
+        obs = obs1;
+        g_prev = g1;
+        samples.push(sample_of(world, form, &obs, start));
+    };
+
+    let mut traj = Trajectory {
+        name: name.to_string(),
+        world: world.clone(),
+        summary: Summary {
+            final_sample: *samples.last().expect("the start sample is always there"),
+            peak_deceleration: flat_peak(&samples[0]),
+            peak_heat_flux: flat_peak(&samples[0]),
+            peak_dynamic_pressure: flat_peak(&samples[0]),
+            heat_load_j_m2: samples.last().map_or(0.0, |s| s.heat_load_j_m2),
+        },
+        samples,
+        events,
+        stop_reason,
+        segments,
+        evaluations: ig.evaluations,
+    };
+    traj.summary.peak_deceleration = locate_peak(&traj, |s| s.deceleration_g);
+    traj.summary.peak_heat_flux = locate_peak(&traj, |s| s.heat_flux_w_m2);
+    traj.summary.peak_dynamic_pressure = locate_peak(&traj, |s| s.dynamic_pressure_pa);
+    traj
+}
+
+fn flat_peak(s: &Sample) -> Peak {
+    Peak {
+        value: 0.0,
+        t_s: s.t_s,
+        alt_m: s.alt_m,
+        speed_m_s: s.speed_m_s,
+    }
+}
+
+/// Lands exactly on a stopping event inside `step`: starting from the root `t_root` found on
+/// the continuous output, Newton iterations on states computed by the method's own formula from
+/// the step's start (not the interpolant), so the event holds to rounding in the integrated
+/// state. Returns the event time and state.
+fn land_on_event(
+    world: &World,
+    form: Formulation,
+    ig: &mut Integrator,
+    step: &Step,
+    spec: &EventSpec,
+    t_root: f64,
+) -> (f64, StateVector) {
+    let rhs = |tt: f64, yy: &StateVector| world.derivative(form, tt, yy);
+    let g_dense = |tt: f64| spec.value(&world.observe(form, tt, &step.at(tt)));
+    let mut te = t_root;
+    let mut ye = ig.exact_step(&rhs, step.t0_s, &step.y0, te - step.t0_s);
+    let delta = 1e-6 * step.h_s;
+    for _ in 0..6 {
+        let ge = spec.value(&world.observe(form, te, &ye));
+        let slope = (g_dense(te + delta) - g_dense(te - delta)) / (2.0 * delta);
+        if ge == 0.0 || slope == 0.0 || !slope.is_finite() {
+            break;
+        }
+        let dt = -ge / slope;
+        te = (te + dt).clamp(step.t0_s, step.t1_s());
+        ye = ig.exact_step(&rhs, step.t0_s, &step.y0, te - step.t0_s);
+        if dt.abs() <= 1e-14 * te.abs().max(1.0) {
+            break;
+        }
+    }
+    (te, ye)
+}
+
+/// The largest value of `q` over the run, located on the continuous output around the largest
+/// sample (a root of dq/dt found by Brent's maximisation), with the time, altitude and speed.
+fn locate_peak(traj: &Trajectory, q: fn(&Sample) -> f64) -> Peak {
+    let s = &traj.samples;
+    let (k, _) = s
+        .iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |(bk, bv), (i, x)| {
+            let v = q(x);
+            if v > bv { (i, v) } else { (bk, bv) }
+        });
+    let at = |x: &Sample| Peak {
+        value: q(x),
+        t_s: x.t_s,
+        alt_m: x.alt_m,
+        speed_m_s: x.speed_m_s,
+    };
+    if k == 0 || k + 1 >= s.len() {
+        return at(&s[k]);
+    }
+    let (a, b) = (s[k - 1].t_s, s[k + 1].t_s);
+    let tol = 1e-10 * (b - a).max(1e-9) + 1e-12 * s[k].t_s.abs();
+    let tm = find_max(
+        |t| traj.sample_at(t).map_or(f64::NEG_INFINITY, |x| q(&x)),
+        a,
+        b,
+        tol,
+    );
+    match traj.sample_at(tm) {
+        Some(x) if q(&x) >= q(&s[k]) => at(&x),
+        _ => at(&s[k]),
+    }
+}
+
+impl Trajectory {
+    /// The sample at any time `t_s` within the run, from the integrator's continuous output;
+    /// `None` outside the run.
+    pub fn sample_at(&self, t_s: f64) -> Option<Sample> {
+        let first = self.samples.first()?;
+        let last = self.samples.last()?;
+        if !(first.t_s..=last.t_s).contains(&t_s) || self.segments.is_empty() {
+            return None;
+        }
+        let i = self
+            .segments
+            .partition_point(|seg| seg.step.t0_s <= t_s)
+            .clamp(1, self.segments.len())
+            - 1;
+        let seg = &self.segments[i];
+        let y = seg.step.at(t_s);
+        let o = self.world.observe(seg.formulation, t_s, &y);
+        let start = match self.segments[0].formulation {
+            Formulation::Cartesian => {
+                SphericalState::from_cartesian(&self.segments[0].step.y0, 0.0, self.world.omega_rad_s())
+            }
+            _ => SphericalState::from_vector(&self.segments[0].step.y0),
+        };
+        Some(sample_of(&self.world, seg.formulation, &o, &start))
+    }
+}

@@ -1,0 +1,150 @@
+//! The state vectors of the two formulations and the conversions between them.
+
+use nalgebra::{SVector, Vector3};
+
+/// Number of state variables in either formulation.
+pub const STATE_DIM: usize = 8;
+
+/// A state vector: `[r, λ, φ, V, γ, ψ, m, Q]` in the spherical (and flat) form, or
+/// `[x, y, z, vx, vy, vz, m, Q]` in the inertial Cartesian form. Q is the integrated
+/// stagnation-point heat load (J/m²).
+pub type StateVector = SVector<f64, STATE_DIM>;
+
+/// The planet-relative state in the variables of the lecture notes (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphericalState {
+    /// Distance from the planet centre r (m). In the flat model, R + altitude.
+    pub r_m: f64,
+    /// Longitude λ (rad, east positive). In the flat model, east distance / R.
+    pub lon_rad: f64,
+    /// Latitude φ (rad). In the flat model, north distance / R.
+    pub lat_rad: f64,
+    /// Planet-relative speed V (m/s).
+    pub speed_m_s: f64,
+    /// Flight-path angle γ (rad, positive up).
+    pub flight_path_rad: f64,
+    /// Heading ψ (rad, from North, positive towards East).
+    pub heading_rad: f64,
+    /// Mass m (kg).
+    pub mass_kg: f64,
+    /// Integrated stagnation-point heat load Q (J/m²).
+    pub heat_load_j_m2: f64,
+}
+
+impl SphericalState {
+    /// Packs into a state vector.
+    pub fn to_vector(&self) -> StateVector {
+        StateVector::from([
+            self.r_m,
+            self.lon_rad,
+            self.lat_rad,
+            self.speed_m_s,
+            self.flight_path_rad,
+            self.heading_rad,
+            self.mass_kg,
+            self.heat_load_j_m2,
+        ])
+    }
+
+    /// Unpacks a spherical state vector.
+    pub fn from_vector(y: &StateVector) -> Self {
+        Self {
+            r_m: y[0],
+            lon_rad: y[1],
+            lat_rad: y[2],
+            speed_m_s: y[3],
+            flight_path_rad: y[4],
+            heading_rad: y[5],
+            mass_kg: y[6],
+            heat_load_j_m2: y[7],
+        }
+    }
+
+    /// Inertial Cartesian state vector at time `t_s` for a planet rotating at `omega_rad_s`
+    /// (axes coincide with the planet-fixed ones at t = 0, z along the spin axis).
+    pub fn to_cartesian(&self, t_s: f64, omega_rad_s: f64) -> StateVector {
+        let (sl, cl) = self.lon_rad.sin_cos();
+        let (sp, cp) = self.lat_rad.sin_cos();
+        let (sg, cg) = self.flight_path_rad.sin_cos();
+        let (ss, cs) = self.heading_rad.sin_cos();
+        let up = Vector3::new(cp * cl, cp * sl, sp);
+        let east = Vector3::new(-sl, cl, 0.0);
+        let north = Vector3::new(-sp * cl, -sp * sl, cp);
+        let pos_r = up * self.r_m;
+        let w_r = (up * sg + east * (cg * ss) + north * (cg * cs)) * self.speed_m_s;
+        let omega = Vector3::new(0.0, 0.0, omega_rad_s);
+        let vel_r = w_r + omega.cross(&pos_r);
+        let pos = rotate_z(&pos_r, omega_rad_s * t_s);
+        let vel = rotate_z(&vel_r, omega_rad_s * t_s);
+        StateVector::from([
+            pos.x,
+            pos.y,
+            pos.z,
+            vel.x,
+            vel.y,
+            vel.z,
+            self.mass_kg,
+            self.heat_load_j_m2,
+        ])
+    }
+
+    /// The planet-relative state of an inertial Cartesian state vector `y` at time `t_s`.
+    pub fn from_cartesian(y: &StateVector, t_s: f64, omega_rad_s: f64) -> Self {
+        let pos = rotate_z(&Vector3::new(y[0], y[1], y[2]), -omega_rad_s * t_s);
+        let vel = rotate_z(&Vector3::new(y[3], y[4], y[5]), -omega_rad_s * t_s);
+        let omega = Vector3::new(0.0, 0.0, omega_rad_s);
+        let w = vel - omega.cross(&pos);
+        let r = pos.norm();
+        let lat = (pos.z / r).clamp(-1.0, 1.0).asin();
+        let lon = pos.y.atan2(pos.x);
+        let (sl, cl) = lon.sin_cos();
+        let (sp, cp) = lat.sin_cos();
+        let up = pos / r;
+        let east = Vector3::new(-sl, cl, 0.0);
+        let north = Vector3::new(-sp * cl, -sp * sl, cp);
+        let speed = w.norm();
+        let w_up = w.dot(&up);
+        Self {
+            r_m: r,
+            lon_rad: lon,
+            lat_rad: lat,
+            speed_m_s: speed,
+            flight_path_rad: if speed > 0.0 {
+                (w_up / speed).clamp(-1.0, 1.0).asin()
+            } else {
+                0.0
+            },
+            heading_rad: w.dot(&east).atan2(w.dot(&north)),
+            mass_kg: y[6],
+            heat_load_j_m2: y[7],
+        }
+    }
+}
+
+/// Rotates `v` by `angle_rad` about the z axis.
+pub fn rotate_z(v: &Vector3<f64>, angle_rad: f64) -> Vector3<f64> {
+    let (s, c) = angle_rad.sin_cos();
+    Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cartesian_round_trip() {
+        let s = SphericalState {
+            r_m: 6.5e6,
+            lon_rad: 0.3,
+            lat_rad: -0.4,
+            speed_m_s: 7000.0,
+            flight_path_rad: -0.1,
+            heading_rad: 2.0,
+            mass_kg: 100.0,
+            heat_load_j_m2: 5.0,
+        };
+        let back = SphericalState::from_cartesian(&s.to_cartesian(123.0, 7.29e-5), 123.0, 7.29e-5);
+        let d = back.to_vector() - s.to_vector();
+        assert!(d.iter().zip(s.to_vector().iter()).all(|(d, v)| d.abs() <= 1e-9 * v.abs().max(1.0)));
+    }
+}

@@ -1,0 +1,91 @@
+//! Allen & Eggers ballistic entry (NACA Report 1381, 1958): no gravity, no lift, a constant
+//! flight-path angle γ_E and an exponential atmosphere ρ = ρ0 e^(−h/H); β = m / (C_D S).
+
+/// The inputs of the closed form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BallisticEntry {
+    /// Entry speed V_E (m/s).
+    pub entry_speed_m_s: f64,
+    /// Entry flight-path angle γ_E (rad, negative descending).
+    pub flight_path_rad: f64,
+    /// Ballistic coefficient β (kg/m²).
+    pub ballistic_coefficient_kg_m2: f64,
+    /// Surface density ρ0 (kg/m³).
+    pub surface_density_kg_m3: f64,
+    /// Scale height H (m).
+    pub scale_height_m: f64,
+}
+
+impl BallisticEntry {
+    /// Density at altitude `alt_m` (kg/m³).
+    pub fn density_kg_m3(&self, alt_m: f64) -> f64 {
+        self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).exp()
+    }
+
+    /// Speed at altitude `alt_m`: V = V_E exp(−ρ H / (2 β sin|γ|)) (m/s).
+    pub fn speed_m_s(&self, alt_m: f64) -> f64 {
+        let s = self.flight_path_rad.sin().abs();
+        self.entry_speed_m_s
+            * (-self.density_kg_m3(alt_m) * self.scale_height_m
+                / (2.0 * self.ballistic_coefficient_kg_m2 * s))
+                .exp()
+    }
+
+    /// Deceleration at altitude `alt_m` (m/s²): ρ V² / (2β).
+    pub fn deceleration_m_s2(&self, alt_m: f64) -> f64 {
+        let v = self.speed_m_s(alt_m);
+        self.density_kg_m3(alt_m) * v * v / (2.0 * self.ballistic_coefficient_kg_m2)
+    }
+
+    /// Peak deceleration V_E² sin|γ| / (2 e H) (m/s²), independent of β.
+    pub fn peak_deceleration_m_s2(&self) -> f64 {
+        self.entry_speed_m_s.powi(2) * self.flight_path_rad.sin().abs()
+            / (2.0 * std::f64::consts::E * self.scale_height_m)
+    }
+
+    /// Speed at peak deceleration: V_E e^(−1/2) (m/s).
+    pub fn speed_at_peak_deceleration_m_s(&self) -> f64 {
+        self.entry_speed_m_s * (-0.5f64).exp()
+    }
+
+    /// Altitude of peak deceleration (m): where ρ = β sin|γ| / H.
+    pub fn altitude_at_peak_deceleration_m(&self) -> f64 {
+        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.sin().abs()
+            / self.scale_height_m;
+        self.scale_height_m * (self.surface_density_kg_m3 / rho).ln()
+    }
+
+    /// Speed at peak Sutton–Graves heating (q ∝ √ρ V³): V_E e^(−1/6) (m/s).
+    pub fn speed_at_peak_heating_m_s(&self) -> f64 {
+        self.entry_speed_m_s * (-1.0f64 / 6.0).exp()
+    }
+
+    /// Altitude of peak Sutton–Graves heating (m): where ρ = β sin|γ| / (3H).
+    pub fn altitude_at_peak_heating_m(&self) -> f64 {
+        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.sin().abs()
+            / (3.0 * self.scale_height_m);
+        self.scale_height_m * (self.surface_density_kg_m3 / rho).ln()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed form is self-consistent: the deceleration formula evaluated at the closed-form
+    /// peak altitude equals the closed-form peak value (both from NACA 1381), to rounding.
+    #[test]
+    fn peak_formulas_agree_with_the_deceleration_curve() {
+        let e = BallisticEntry {
+            entry_speed_m_s: 7500.0,
+            flight_path_rad: (-20.0f64).to_radians(),
+            ballistic_coefficient_kg_m2: 300.0,
+            surface_density_kg_m3: 1.225,
+            scale_height_m: 7200.0,
+        };
+        let h = e.altitude_at_peak_deceleration_m();
+        assert!((e.deceleration_m_s2(h) / e.peak_deceleration_m_s2() - 1.0).abs() < 1e-12);
+        assert!((e.speed_m_s(h) / e.speed_at_peak_deceleration_m_s() - 1.0).abs() < 1e-12);
+        assert!((e.speed_m_s(e.altitude_at_peak_heating_m()) / e.speed_at_peak_heating_m_s() - 1.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,3 @@
+//! Closed-form results of the lecture notes, beside the numerical solution.
+
+pub mod allen_eggers;

@@ -1,0 +1,64 @@
+//! Everything the equations of motion need besides the state: planet, gravity, atmosphere,
+//! vehicle, engine, and which form of the equations (rotating, non-rotating, flat).
+
+use super::atmosphere::Atmosphere;
+use super::gravity::GravityModel;
+use super::planet::Planet;
+use super::propulsion::Engine;
+use super::vehicle::Vehicle;
+
+/// The form of the equations of motion: the full system or one of the lecture notes'
+/// particular cases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlanetModel {
+    /// Spherical planet rotating at ω with a co-rotating atmosphere (Coriolis and centrifugal
+    /// terms included).
+    Rotating,
+    /// Spherical planet with ω = 0.
+    NonRotating,
+    /// Flat, non-rotating planet: r → R in the kinematics and no V²/r term.
+    Flat,
+}
+
+impl PlanetModel {
+    /// Scenario-file name.
+    pub fn id(self) -> &'static str {
+        match self {
+            Self::Rotating => "rotating",
+            Self::NonRotating => "non-rotating",
+            Self::Flat => "flat",
+        }
+    }
+
+    /// All models, in the order the lecture notes take them.
+    pub const ALL: [PlanetModel; 3] = [Self::Rotating, Self::NonRotating, Self::Flat];
+}
+
+/// The environment and vehicle of one simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct World {
+    /// The planet.
+    pub planet: Planet,
+    /// Form of the equations.
+    pub model: PlanetModel,
+    /// Gravity field.
+    pub gravity: GravityModel,
+    /// Atmosphere.
+    pub atmosphere: Atmosphere,
+    /// The vehicle's aerodynamics and heating geometry.
+    pub vehicle: Vehicle,
+    /// Engine, if any (thrust along V unless its thrust angle says otherwise).
+    pub engine: Option<Engine>,
+}
+
+impl World {
+    /// Planet rotation rate used by the equations (rad/s): the planet's for the rotating model,
+    /// zero otherwise.
+    pub fn omega_rad_s(&self) -> f64 {
+        match self.model {
+            PlanetModel::Rotating => self.planet.rotation_rad_s,
+            PlanetModel::NonRotating | PlanetModel::Flat => 0.0,
+        }
+    }
+}
