@@ -111,6 +111,14 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
 }
 
 fn write(path: &Path, flag: &str, text: &str) -> Result<(), CliError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError(format!(
+                "{flag} {}: cannot create folder: {e}",
+                dir.display()
+            ))
+        })?;
+    }
     std::fs::write(path, text)
         .map_err(|e| CliError(format!("{flag} {}: cannot write: {e}", path.display())))
 }
@@ -126,7 +134,11 @@ fn presets_text() -> String {
             s.world.planet.id,
             s.world.model.id(),
             s.description,
-            if p.id == DEFAULT_PRESET { " (default)" } else { "" }
+            if p.id == DEFAULT_PRESET {
+                " (default)"
+            } else {
+                ""
+            }
         );
     }
     out
@@ -162,8 +174,12 @@ pub fn summary_text(sc: &Scenario, t: &Trajectory) -> String {
     );
     let rows = [
         ("deceleration (g)", &s.peak_deceleration, 1.0),
-        ("heat flux (W/cm²)", &s.peak_heat_flux, 1e-4),
-        ("dynamic pressure (kPa)", &s.peak_dynamic_pressure, 1e-3),
+        ("heat flux (W/cm²)", &s.peak_heat_flux, w_m2_to_w_cm2(1.0)),
+        (
+            "dynamic pressure (kPa)",
+            &s.peak_dynamic_pressure,
+            m_to_km(1.0),
+        ),
     ];
     for (name, p, k) in rows {
         let _ = writeln!(
@@ -205,12 +221,25 @@ pub fn summary_text(sc: &Scenario, t: &Trajectory) -> String {
         m_to_km(f.downrange_m)
     );
     if !t.events.is_empty() {
-        let _ = writeln!(o, "\n{:<24} {:>10} {:>14} {:>13}", "event", "time (s)", "altitude (km)", "speed (km/s)");
+        let _ = writeln!(
+            o,
+            "\n{:<24} {:>10} {:>14} {:>13}",
+            "event", "time (s)", "altitude (km)", "speed (km/s)"
+        );
         for e in &t.events {
-            let kind = serde_json::to_value(e.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
-            let _ = writeln!(o, "{:<24} {:>10.3} {:>14.3} {:>13.4}", kind, e.t_s, m_to_km(e.alt_m), m_to_km(e.speed_m_s));
+            let kind = serde_json::to_value(e.kind)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_default();
+            let _ = writeln!(
+                o,
+                "{:<24} {:>10.3} {:>14.3} {:>13.4}",
+                kind,
+                e.t_s,
+                m_to_km(e.alt_m),
+                m_to_km(e.speed_m_s)
+            );
         }
     }
-    let _ = w_m2_to_w_cm2; // unit helpers are the only conversions used above
     o
 }

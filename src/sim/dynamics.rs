@@ -91,8 +91,7 @@ impl World {
         let (sg, cg) = s.flight_path_rad.sin_cos();
         let (sp, cp) = s.lat_rad.sin_cos();
         let (ss, cs) = s.heading_rad.sin_cos();
-        let (se, ce) = c.thrust_angle_rad.sin_cos();
-        let (sb, cb) = c.bank_rad.sin_cos();
+        let (se, ce, sb, cb) = c.normal_force_angles();
         let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
         let w2r = w * w * r;
 
@@ -102,8 +101,7 @@ impl World {
         let gamma_dot = (normal * cb + (v * v / r - g.down_m_s2) * cg - g.north_m_s2 * sg * cs) / v
             + 2.0 * w * cp * ss
             + w2r * cp * (cg * cp + sg * sp * cs) / v;
-        let psi_dot = (normal * sb / cg + v * v / r * cg * ss * (sp / cp)
-            - g.north_m_s2 * ss / cg)
+        let psi_dot = (normal * sb / cg + v * v / r * cg * ss * (sp / cp) - g.north_m_s2 * ss / cg)
             / v
             - 2.0 * w * ((sg / cg) * cp * cs - sp)
             + w2r * sp * cp * ss / (v * cg);
@@ -127,8 +125,7 @@ impl World {
         let g = gravity::local(self.gravity, &self.planet, s.r_m, 0.0).down_m_s2;
         let (sg, cg) = s.flight_path_rad.sin_cos();
         let (ss, cs) = s.heading_rad.sin_cos();
-        let (se, ce) = c.thrust_angle_rad.sin_cos();
-        let (sb, cb) = c.bank_rad.sin_cos();
+        let (se, ce, sb, cb) = c.normal_force_angles();
         let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
         // In vertical flight the heading is undefined and a side force cannot turn it: hold it.
         let psi_dot = if cg.abs() > 1e-12 {

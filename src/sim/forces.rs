@@ -32,6 +32,24 @@ pub struct FlightConditions {
 }
 
 impl FlightConditions {
+    /// (sin ε, cos ε, sin σ, cos σ), skipping the trigonometry when there is no thrust angle or
+    /// no force normal to the velocity to bank (the common ballistic case; the right-hand side
+    /// is hot).
+    pub fn normal_force_angles(&self) -> (f64, f64, f64, f64) {
+        let (se, ce) = if self.thrust_angle_rad == 0.0 {
+            (0.0, 1.0)
+        } else {
+            self.thrust_angle_rad.sin_cos()
+        };
+        let has_normal = self.lift_m_s2 != 0.0 || (self.thrust_m_s2 != 0.0 && se != 0.0);
+        let (sb, cb) = if has_normal && self.bank_rad != 0.0 {
+            self.bank_rad.sin_cos()
+        } else {
+            (0.0, 1.0)
+        };
+        (se, ce, sb, cb)
+    }
+
     /// Sensed acceleration: magnitude of the aerodynamic plus thrust acceleration (m/s²).
     pub fn sensed_acceleration_m_s2(&self) -> f64 {
         // Drag along −V, lift ⊥ V, thrust at ε from V in the lift plane.
@@ -44,7 +62,13 @@ impl FlightConditions {
 impl World {
     /// Flight conditions at time `t_s`, altitude `alt_m`, planet-relative speed `speed_m_s` and
     /// mass `mass_kg`.
-    pub fn conditions(&self, t_s: f64, alt_m: f64, speed_m_s: f64, mass_kg: f64) -> FlightConditions {
+    pub fn conditions(
+        &self,
+        t_s: f64,
+        alt_m: f64,
+        speed_m_s: f64,
+        mass_kg: f64,
+    ) -> FlightConditions {
         let air = self.atmosphere.at(alt_m);
         let v = &self.vehicle;
         let mach = speed_m_s / air.speed_of_sound_m_s;

@@ -107,14 +107,24 @@ mod tests {
             let lat = lat_deg.to_radians();
             let lon = 0.7f64;
             let r = EARTH.radius_m + 300e3;
-            let pos = Vector3::new(r * lat.cos() * lon.cos(), r * lat.cos() * lon.sin(), r * lat.sin());
+            let pos = Vector3::new(
+                r * lat.cos() * lon.cos(),
+                r * lat.cos() * lon.sin(),
+                r * lat.sin(),
+            );
             let g = cartesian(GravityModel::J2, &EARTH, &pos);
             let up = pos / r;
             let north = Vector3::new(-lat.sin() * lon.cos(), -lat.sin() * lon.sin(), lat.cos());
             let l = local(GravityModel::J2, &EARTH, r, lat);
             let scale = g.norm();
-            assert!(((-g.dot(&up)) - l.down_m_s2).abs() < 1e-12 * scale, "down at {lat_deg}");
-            assert!((g.dot(&north) - l.north_m_s2).abs() < 1e-12 * scale, "north at {lat_deg}");
+            assert!(
+                ((-g.dot(&up)) - l.down_m_s2).abs() < 1e-12 * scale,
+                "down at {lat_deg}"
+            );
+            assert!(
+                (g.dot(&north) - l.north_m_s2).abs() < 1e-12 * scale,
+                "north at {lat_deg}"
+            );
         }
     }
 

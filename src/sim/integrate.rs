@@ -31,7 +31,9 @@ pub enum Method {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IntegrationError {
     /// The error controller shrank the step below what the time resolution allows.
-    #[error("step size underflow at t = {t_s} s (h = {h_s:e} s): the equations are too stiff or singular here")]
+    #[error(
+        "step size underflow at t = {t_s} s (h = {h_s:e} s): the equations are too stiff or singular here"
+    )]
     StepSizeUnderflow {
         /// Time (s).
         t_s: f64,

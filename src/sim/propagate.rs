@@ -51,8 +51,9 @@ impl EventSpec {
 
     fn crossed(&self, g0: f64, g1: f64) -> bool {
         match self.direction {
-            Direction::Down => g0 > 0.0 && g1 <= 0.0,
-            Direction::Up => g0 < 0.0 && g1 >= 0.0,
+            // A start exactly on the threshold counts when the motion leaves it the crossing way.
+            Direction::Down => (g0 > 0.0 && g1 <= 0.0) || (g0 == 0.0 && g1 < 0.0),
+            Direction::Up => (g0 < 0.0 && g1 >= 0.0) || (g0 == 0.0 && g1 > 0.0),
         }
     }
 }
@@ -79,7 +80,12 @@ fn scales(f: Formulation, world: &World, mass_kg: f64) -> StateVector {
 }
 
 /// Builds the output sample of an observation (`start` gives the downrange origin).
-pub(crate) fn sample_of(world: &World, f: Formulation, o: &Observation, start: &SphericalState) -> Sample {
+pub(crate) fn sample_of(
+    world: &World,
+    f: Formulation,
+    o: &Observation,
+    start: &SphericalState,
+) -> Sample {
     let s = &o.state;
     let big_r = world.planet.radius_m;
     let (lon, downrange) = match f {
@@ -167,7 +173,10 @@ pub fn propagate(
             stops: Some(|| StopReason::SkipOut),
         });
     }
-    for (kind, direction) in [(EventKind::Apoapsis, Direction::Down), (EventKind::Periapsis, Direction::Up)] {
+    for (kind, direction) in [
+        (EventKind::Apoapsis, Direction::Down),
+        (EventKind::Periapsis, Direction::Up),
+    ] {
         specs.push(EventSpec {
             kind,
             quantity: flight_path,
@@ -379,9 +388,11 @@ impl Trajectory {
         let y = seg.step.at(t_s);
         let o = self.world.observe(seg.formulation, t_s, &y);
         let start = match self.segments[0].formulation {
-            Formulation::Cartesian => {
-                SphericalState::from_cartesian(&self.segments[0].step.y0, 0.0, self.world.omega_rad_s())
-            }
+            Formulation::Cartesian => SphericalState::from_cartesian(
+                &self.segments[0].step.y0,
+                0.0,
+                self.world.omega_rad_s(),
+            ),
             _ => SphericalState::from_vector(&self.segments[0].step.y0),
         };
         Some(sample_of(&self.world, seg.formulation, &o, &start))

@@ -145,6 +145,10 @@ mod tests {
         };
         let back = SphericalState::from_cartesian(&s.to_cartesian(123.0, 7.29e-5), 123.0, 7.29e-5);
         let d = back.to_vector() - s.to_vector();
-        assert!(d.iter().zip(s.to_vector().iter()).all(|(d, v)| d.abs() <= 1e-9 * v.abs().max(1.0)));
+        assert!(
+            d.iter()
+                .zip(s.to_vector().iter())
+                .all(|(d, v)| d.abs() <= 1e-9 * v.abs().max(1.0))
+        );
     }
 }

@@ -119,7 +119,9 @@ impl StopReason {
             Self::AltitudeReached => "reached the stop altitude".into(),
             Self::GroundImpact => "hit the ground".into(),
             Self::SpeedReached => "slowed to the stop speed".into(),
-            Self::SkipOut => "skipped out of the atmosphere (climbed through the entry interface)".into(),
+            Self::SkipOut => {
+                "skipped out of the atmosphere (climbed through the entry interface)".into()
+            }
             Self::TimeLimit => "reached the time limit".into(),
             Self::StepLimit => "reached the step limit before finishing".into(),
             Self::IntegrationFailure(m) => format!("integration failed: {m}"),

@@ -168,7 +168,10 @@ mod tests {
             let t = builtin_table(name).unwrap();
             let (lo, hi) = t.altitude_range_m();
             assert!(hi > lo + 50e3, "{name} covers at least 50 km");
-            assert!(t.at(lo).density_kg_m3 > t.at(hi).density_kg_m3 * 1e3, "{name}");
+            assert!(
+                t.at(lo).density_kg_m3 > t.at(hi).density_kg_m3 * 1e3,
+                "{name}"
+            );
         }
     }
 
@@ -177,7 +180,13 @@ mod tests {
         // Two rows of an isothermal layer with H = 7 km: the midpoint density is exact.
         let t = AtmosphereTable::from_rows(vec![
             [0.0, 250.0, 1.0e5, 1.0, 300.0],
-            [14_000.0, 250.0, 1.0e5 * (-2.0f64).exp(), (-2.0f64).exp(), 300.0],
+            [
+                14_000.0,
+                250.0,
+                1.0e5 * (-2.0f64).exp(),
+                (-2.0f64).exp(),
+                300.0,
+            ],
         ])
         .unwrap();
         assert!((t.at(7000.0).density_kg_m3 - (-1.0f64).exp()).abs() < 1e-15);

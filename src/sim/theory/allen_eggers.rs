@@ -17,6 +17,19 @@ pub struct BallisticEntry {
 }
 
 impl BallisticEntry {
+    /// Sets `entry_speed_m_s` (the closed form's speed at h → ∞) so that the speed at altitude
+    /// `alt_m` is `speed_m_s`: V_E = V(h) exp(ρ(h) H / (2 β sin|γ|)). A simulation that starts
+    /// at a finite entry interface h0 with V0 matches the closed form with this V_E (at 120 km
+    /// on Earth the correction is ~1e-6 relative).
+    pub fn with_speed_at(mut self, alt_m: f64, speed_m_s: f64) -> Self {
+        let s = self.flight_path_rad.sin().abs();
+        self.entry_speed_m_s = speed_m_s
+            * (self.density_kg_m3(alt_m) * self.scale_height_m
+                / (2.0 * self.ballistic_coefficient_kg_m2 * s))
+                .exp();
+        self
+    }
+
     /// Density at altitude `alt_m` (kg/m³).
     pub fn density_kg_m3(&self, alt_m: f64) -> f64 {
         self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).exp()
@@ -72,6 +85,20 @@ impl BallisticEntry {
 mod tests {
     use super::*;
 
+    #[test]
+    fn with_speed_at_reproduces_the_given_speed() {
+        let e = BallisticEntry {
+            entry_speed_m_s: 0.0,
+            flight_path_rad: -0.3,
+            ballistic_coefficient_kg_m2: 100.0,
+            surface_density_kg_m3: 1.225,
+            scale_height_m: 7200.0,
+        }
+        .with_speed_at(60e3, 5000.0);
+        assert!((e.speed_m_s(60e3) - 5000.0).abs() < 1e-9);
+        assert!(e.entry_speed_m_s > 5000.0);
+    }
+
     /// The closed form is self-consistent: the deceleration formula evaluated at the closed-form
     /// peak altitude equals the closed-form peak value (both from NACA 1381), to rounding.
     #[test]
@@ -86,6 +113,10 @@ mod tests {
         let h = e.altitude_at_peak_deceleration_m();
         assert!((e.deceleration_m_s2(h) / e.peak_deceleration_m_s2() - 1.0).abs() < 1e-12);
         assert!((e.speed_m_s(h) / e.speed_at_peak_deceleration_m_s() - 1.0).abs() < 1e-12);
-        assert!((e.speed_m_s(e.altitude_at_peak_heating_m()) / e.speed_at_peak_heating_m_s() - 1.0).abs() < 1e-12);
+        assert!(
+            (e.speed_m_s(e.altitude_at_peak_heating_m()) / e.speed_at_peak_heating_m_s() - 1.0)
+                .abs()
+                < 1e-12
+        );
     }
 }

@@ -1,0 +1,117 @@
+//! The `edla` binary end to end: summary, JSON and CSV outputs, presets, and one-line errors
+//! with a non-zero exit.
+
+use std::process::Command;
+
+fn edla(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_edla"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("edla-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn simulate_default_preset_writes_json_and_csv() {
+    let (json, csv) = (tmp("fire.json"), tmp("fire.csv"));
+    let out = edla(&[
+        "simulate",
+        "--json",
+        json.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("FIRE II")
+            && text.contains("heat flux (W/cm²)")
+            && text.contains("altitude (km)")
+    );
+
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["stop_reason"], "altitude-reached");
+    for k in [
+        "time_s",
+        "altitude_m",
+        "speed_m_s",
+        "flight_path_deg",
+        "latitude_deg",
+        "longitude_deg",
+        "downrange_m",
+    ] {
+        assert!(v["final"][k].is_f64(), "final.{k}");
+    }
+    assert!((v["final"]["altitude_m"].as_f64().unwrap() - 10_000.0).abs() < 1e-3);
+    for k in ["value_g", "time_s", "altitude_m", "speed_m_s"] {
+        assert!(v["peak_deceleration"][k].is_f64(), "peak_deceleration.{k}");
+    }
+    for k in ["value_w_cm2", "time_s", "altitude_m"] {
+        assert!(v["peak_heat_flux"][k].is_f64(), "peak_heat_flux.{k}");
+    }
+    assert!(v["heat_load_j_cm2"].as_f64().unwrap() > 0.0);
+    assert!(v["peak_dynamic_pressure"]["value_pa"].as_f64().unwrap() > 0.0);
+    assert!(v["peak_dynamic_pressure"]["time_s"].is_f64());
+
+    let csv_text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = csv_text.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time_s,altitude_km,speed_km_s,flight_path_deg"));
+    let cols = header.split(',').count();
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), v["samples"].as_u64().unwrap() as usize);
+    assert!(rows.iter().all(|r| r.split(',').count() == cols && r.split(',').all(|x| x.parse::<f64>().is_ok())));
+}
+
+#[test]
+fn presets_lists_every_preset_and_each_runs() {
+    let out = edla(&["presets"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for p in edla::sim::PRESETS {
+        assert!(text.contains(p.id), "{}", p.id);
+        let r = edla(&["simulate", "--preset", p.id]);
+        assert!(
+            r.status.success(),
+            "{}: {}",
+            p.id,
+            String::from_utf8_lossy(&r.stderr)
+        );
+    }
+    assert!(text.contains("(default)"));
+}
+
+#[test]
+fn bad_inputs_exit_non_zero_with_one_line_naming_the_problem() {
+    let bad = tmp("bad.toml");
+    std::fs::write(
+        &bad,
+        include_str!("../scenarios/fire-ii.toml").replace("mass_kg = 86.5", "mass_kg = -1.0"),
+    )
+    .unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["simulate", bad.to_str().unwrap()], "vehicle.mass_kg"),
+        (vec!["simulate", "/nonexistent/x.toml"], "cannot read"),
+        (vec!["simulate", "--preset", "voyager"], "--preset"),
+    ];
+    for (args, word) in cases {
+        let out = edla(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(word), "{err}");
+    }
+    // clap's own errors (unknown flag) are non-zero too, and never a panic (code 101).
+    let out = edla(&["simulate", "--frobnicate"]);
+    assert_eq!(out.status.code(), Some(2));
+}

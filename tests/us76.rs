@@ -1,0 +1,66 @@
+//! US Standard Atmosphere 1976 against the standard's own figures (NOAA-S/T 76-1562): the layer
+//! bases (computed from the standard's layer definition by pyatmos 1.2.7, cross-checked with
+//! fluids 1.3.1) and the published table values at 86, 100, 120 and 150 km; see
+//! `data/atmospheres/us76-reference.dat` and `data/README.md`.
+
+use edla::sim::atmosphere::us76;
+
+#[test]
+fn matches_the_standard_at_layer_bases_and_above_86_km() {
+    let text = include_str!("../data/atmospheres/us76-reference.dat");
+    let mut rows = 0;
+    for line in text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+    {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let v: Vec<f64> = f[..4].iter().map(|x| x.parse().unwrap()).collect();
+        let (z, t, p, rho) = (v[0], v[1], v[2], v[3]);
+        // Issue bar: 0.1 % up to 86 km (the layer model), 0.5 % above (the upper model's table).
+        let tol = if z <= 86_000.0 { 1e-3 } else { 5e-3 };
+        let a = us76(z);
+        for (name, got, want) in [
+            ("T", a.temperature_k, t),
+            ("p", a.pressure_pa, p),
+            ("rho", a.density_kg_m3, rho),
+        ] {
+            let e = (got - want).abs() / want;
+            assert!(
+                e < tol,
+                "{name} at {z} m: {got} vs {want} (rel {e:e}, source {})",
+                f[4]
+            );
+        }
+        rows += 1;
+    }
+    assert_eq!(rows, 11);
+}
+
+#[test]
+fn layer_model_is_exact_to_the_published_digits_below_86_km() {
+    // Sea level: 101325 Pa, 1.2250 kg/m³, 288.15 K, 340.29 m/s (standard's Table I).
+    let a = us76(0.0);
+    assert!((a.pressure_pa - 101_325.0).abs() < 1e-9);
+    assert!((a.density_kg_m3 - 1.2250).abs() < 5e-5);
+    assert!((a.speed_of_sound_m_s - 340.29).abs() < 0.005);
+}
+
+#[test]
+fn continuous_across_the_86_km_junction() {
+    // The layer model at 86 km and the upper table's first row describe the same point: they
+    // agree within the 0.1 % the layer-model check allows.
+    let below = us76(86_000.0);
+    let above = us76(86_000.001);
+    assert!((below.density_kg_m3 - above.density_kg_m3).abs() / below.density_kg_m3 < 1e-3);
+    assert!((below.pressure_pa - above.pressure_pa).abs() / below.pressure_pa < 1e-3);
+}
+
+#[test]
+fn density_decreases_monotonically_to_1000_km() {
+    let mut prev = f64::INFINITY;
+    for k in 0..=1000 {
+        let rho = us76(k as f64 * 1000.0).density_kg_m3;
+        assert!(rho < prev && rho > 0.0, "at {k} km");
+        prev = rho;
+    }
+}
