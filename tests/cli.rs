@@ -115,3 +115,37 @@ fn bad_inputs_exit_non_zero_with_one_line_naming_the_problem() {
     let out = edla(&["simulate", "--frobnicate"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn atmosphere_table_from_a_file_and_a_mach_table() {
+    let dir = tmp("table-case");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("iso.dat"),
+        "# h T p rho a\n0 250 1.0e5 1.2 317\n200000 250 1.0e-7 1.2e-12 317\n",
+    )
+    .unwrap();
+    let sc = include_str!("../scenarios/fire-ii.toml")
+        .replace("kind = \"us76\"", "kind = \"table\"\nfile = \"iso.dat\"")
+        .replace(
+            "drag_coefficient = 1.357",
+            "drag_mach_table = [[0.0, 0.8], [5.0, 1.3], [30.0, 1.4]]",
+        );
+    let path = dir.join("case.toml");
+    std::fs::write(&path, sc).unwrap();
+    let out = edla(&["simulate", path.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // A missing table file names the key and the file.
+    std::fs::remove_file(dir.join("iso.dat")).unwrap();
+    let out = edla(&["simulate", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("atmosphere.file") && err.contains("iso.dat"),
+        "{err}"
+    );
+}

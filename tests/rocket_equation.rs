@@ -1,0 +1,61 @@
+//! The thrust and mass-flow terms against Tsiolkovsky's rocket equation: in free space (no
+//! gravity, no air) with thrust along V, V(t_burn) − V0 = Isp g0 ln(m0 / mf) exactly.
+
+use edla::sim::propagate::{StopConditions, propagate};
+use edla::sim::propulsion::Engine;
+use edla::sim::theory::tsiolkovsky::delta_v_m_s;
+use edla::sim::units::G0_M_S2;
+use edla::sim::{Scenario, integrate::Method};
+
+#[test]
+fn burn_in_free_space_gives_the_rocket_equation_delta_v() {
+    let sc = Scenario::from_toml(
+        r#"
+model = "flat"
+gravity = "none"
+[atmosphere]
+kind = "none"
+[start]
+altitude_km = 500.0
+speed_km_s = 1.0
+flight_path_deg = 10.0
+[vehicle]
+mass_kg = 1000.0
+reference_area_m2 = 1.0
+drag_coefficient = 1.0
+"#,
+        None,
+    )
+    .unwrap();
+    let engine = Engine {
+        thrust_n: 20_000.0,
+        isp_s: 310.0,
+        thrust_angle_rad: 0.0,
+        burnout_mass_kg: 300.0,
+    };
+    let mut world = sc.world.clone();
+    world.engine = Some(engine);
+    let flow = engine.thrust_n / (engine.isp_s * G0_M_S2);
+    let t_burn = (1000.0 - 300.0) / flow;
+    let stop = StopConditions {
+        altitude_m: None,
+        speed_m_s: None,
+        time_s: t_burn,
+        max_steps: 100_000,
+        skip_out: false,
+    };
+    let method = Method::DormandPrince {
+        rtol: 1e-11,
+        max_step_s: 10.0,
+    };
+    let t = propagate("burn", &world, &sc.start, &stop, method);
+    let f = t.summary.final_sample;
+    assert!((f.mass_kg - 300.0).abs() < 1e-6, "mass {}", f.mass_kg);
+    let dv = f.speed_m_s - sc.start.speed_m_s;
+    let want = delta_v_m_s(engine.isp_s, 1000.0, 300.0);
+    // Integration at rtol 1e-11 over a smooth burn: 1e-9 relative.
+    assert!((dv - want).abs() / want < 1e-9, "Δv {dv} vs {want}");
+    // Sensed acceleration at the end is T/mf (in g).
+    let a_end = engine.thrust_n / f.mass_kg / G0_M_S2;
+    assert!((t.samples[t.samples.len() - 1].deceleration_g - a_end).abs() / a_end < 1e-6);
+}
