@@ -1,14 +1,29 @@
 #!/usr/bin/env bash
 # Installs what EDLA's build and tests need on a fresh Debian 12 machine (idempotent; safe to
-# run again). Run as root or with sudo available. Today the simulation core needs only the Rust
-# toolchain; the renderer and web layers add their packages here as they land.
+# run again). Run as root (or with sudo available).
+#   - the Rust toolchain's clippy and rustfmt components;
+#   - the software rasterizers the renderer uses when there is no GPU: lavapipe (Vulkan,
+#     mesa-vulkan-drivers + libvulkan1) and llvmpipe through EGL (libegl1, libegl-mesa0,
+#     libgl1-mesa-dri).
 set -euo pipefail
 
-need_cmd() { command -v "$1" >/dev/null 2>&1; }
+have() { command -v "$1" >/dev/null 2>&1; }
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; elif have sudo; then sudo "$@"; else echo "setup: need root for: $*" >&2; return 1; fi; }
 
-if ! need_cmd cargo; then
+if ! have cargo; then
   echo "setup: cargo not found: install the Rust toolchain (rustup) first" >&2
   exit 1
 fi
 rustup component add clippy rustfmt >/dev/null 2>&1 || true
-echo "setup: ok ($(cargo --version))"
+
+apt_packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri)
+missing=()
+for p in "${apt_packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+echo "setup: ok ($(cargo --version); ${apt_packages[*]} present)"

@@ -12,4 +12,6 @@
 //! exported.
 
 pub mod cli;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod sim;

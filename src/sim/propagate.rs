@@ -371,6 +371,24 @@ fn locate_peak(traj: &Trajectory, q: fn(&Sample) -> f64) -> Peak {
 }
 
 impl Trajectory {
+    /// `n` ≥ 2 samples evenly spaced in time from start to stop, from the continuous output
+    /// (for smooth plots and polylines; the stored samples are at the adaptive steps).
+    pub fn resample(&self, n: usize) -> Vec<Sample> {
+        let (Some(first), Some(last)) = (self.samples.first(), self.samples.last()) else {
+            return Vec::new();
+        };
+        let n = n.max(2);
+        let span = last.t_s - first.t_s;
+        let mut out: Vec<Sample> = (0..n)
+            .filter_map(|k| self.sample_at(first.t_s + span * k as f64 / (n - 1) as f64))
+            .collect();
+        // The end is exact (an event): take the stored sample rather than the interpolant.
+        if let Some(end) = out.last_mut() {
+            *end = *last;
+        }
+        out
+    }
+
     /// The sample at any time `t_s` within the run, from the integrator's continuous output;
     /// `None` outside the run.
     pub fn sample_at(&self, t_s: f64) -> Option<Sample> {

@@ -8,8 +8,12 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Parser, Subcommand};
 
 use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
-use crate::sim::trajectory::Trajectory;
-use crate::sim::units::{j_m2_to_j_cm2, m_to_km, rad_to_deg, w_m2_to_w_cm2};
+
+#[cfg(feature = "render")]
+mod render;
+mod summary;
+
+pub use summary::summary_text;
 
 /// EDLA: a teaching simulator of atmospheric entry, descent, landing and ascent.
 #[derive(Debug, Parser)]
@@ -27,6 +31,9 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// List the built-in scenarios.
     Presets,
+    /// Fly a scenario and draw the figure (globe, trajectory, plots) into a PNG, offscreen.
+    #[cfg(feature = "render")]
+    Render(render::RenderArgs),
 }
 
 /// Where the scenario comes from.
@@ -52,6 +59,10 @@ pub struct SimulateArgs {
     /// Write the samples as CSV to this file.
     #[arg(long, value_name = "OUT")]
     pub csv: Option<PathBuf>,
+    /// Also draw the default figure (1600x900, globe and plots) into this PNG.
+    #[cfg(feature = "render")]
+    #[arg(long, value_name = "OUT")]
+    pub png: Option<PathBuf>,
 }
 
 /// A one-line error for the user.
@@ -105,12 +116,22 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             if let Some(p) = &a.csv {
                 write(p, "--csv", &traj.to_csv())?;
             }
-            Ok(summary_text(&sc, &traj))
+            #[allow(unused_mut)]
+            let mut text = summary_text(&sc, &traj);
+            #[cfg(feature = "render")]
+            if let Some(p) = &a.png {
+                let opts = render::RenderArgs::defaults_for(p.clone());
+                text.push_str(&render::render_to_file(&sc, &traj, &opts)?);
+            }
+            Ok(text)
         }
+        #[cfg(feature = "render")]
+        Command::Render(a) => render::run(&a),
     }
 }
 
-fn write(path: &Path, flag: &str, text: &str) -> Result<(), CliError> {
+/// Writes `text` to `path`, creating its folder; errors name the flag.
+pub(crate) fn write(path: &Path, flag: &str, text: &str) -> Result<(), CliError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| {
             CliError(format!(
@@ -142,104 +163,4 @@ fn presets_text() -> String {
         );
     }
     out
-}
-
-/// The readable summary table of a run (units in the headers).
-pub fn summary_text(sc: &Scenario, t: &Trajectory) -> String {
-    let w = &sc.world;
-    let s = &t.summary;
-    let f = &s.final_sample;
-    let mut o = String::new();
-    let _ = writeln!(o, "{} — {}", sc.name, sc.description);
-    let _ = writeln!(
-        o,
-        "planet {}, model {}, gravity {}, atmosphere {}",
-        w.planet.id,
-        w.model.id(),
-        w.gravity.id(),
-        w.atmosphere.kind_id()
-    );
-    let _ = writeln!(
-        o,
-        "stop: {} ({}), {} steps, {} evaluations\n",
-        t.stop_reason.describe(),
-        t.stop_reason.id(),
-        t.segments.len(),
-        t.evaluations
-    );
-    let _ = writeln!(
-        o,
-        "{:<28} {:>12} {:>10} {:>14} {:>13}",
-        "peak", "value", "time (s)", "altitude (km)", "speed (km/s)"
-    );
-    let rows = [
-        ("deceleration (g)", &s.peak_deceleration, 1.0),
-        ("heat flux (W/cm²)", &s.peak_heat_flux, w_m2_to_w_cm2(1.0)),
-        (
-            "dynamic pressure (kPa)",
-            &s.peak_dynamic_pressure,
-            m_to_km(1.0),
-        ),
-    ];
-    for (name, p, k) in rows {
-        let _ = writeln!(
-            o,
-            "{:<28} {:>12.4} {:>10.3} {:>14.3} {:>13.4}",
-            name,
-            p.value * k,
-            p.t_s,
-            m_to_km(p.alt_m),
-            m_to_km(p.speed_m_s)
-        );
-    }
-    let _ = writeln!(
-        o,
-        "{:<28} {:>12.1}\n",
-        "heat load (J/cm²)",
-        j_m2_to_j_cm2(s.heat_load_j_m2)
-    );
-    let _ = writeln!(
-        o,
-        "{:<10} {:>14} {:>13} {:>15} {:>13} {:>14} {:>15}",
-        "final",
-        "altitude (km)",
-        "speed (km/s)",
-        "flight path (°)",
-        "latitude (°)",
-        "longitude (°)",
-        "downrange (km)"
-    );
-    let _ = writeln!(
-        o,
-        "t={:<8.2} {:>14.3} {:>13.4} {:>15.3} {:>13.4} {:>14.4} {:>15.2}",
-        f.t_s,
-        m_to_km(f.alt_m),
-        m_to_km(f.speed_m_s),
-        rad_to_deg(f.flight_path_rad),
-        rad_to_deg(f.lat_rad),
-        rad_to_deg(f.lon_rad),
-        m_to_km(f.downrange_m)
-    );
-    if !t.events.is_empty() {
-        let _ = writeln!(
-            o,
-            "\n{:<24} {:>10} {:>14} {:>13}",
-            "event", "time (s)", "altitude (km)", "speed (km/s)"
-        );
-        for e in &t.events {
-            let kind = serde_json::to_value(e.kind)
-                .ok()
-                .and_then(|v| v.as_str().map(String::from))
-                .unwrap_or_default();
-            let _ = writeln!(
-                o,
-                "{:<24} {:>10.3} {:>14.3} {:>13.4}",
-                kind,
-                e.t_s,
-                m_to_km(e.alt_m),
-                m_to_km(e.speed_m_s)
-            );
-        }
-    }
-    o
 }

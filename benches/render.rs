@@ -1,0 +1,47 @@
+//! Rendering a 1600×900 figure (globe + four plots) offscreen after the device is up, including
+//! the readback to the CPU (target: ≤ 0.5 s on the software rasterizer). Also the figure's CPU
+//! side alone (resampling and layout data) for the app's live re-simulation budget.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+use edla::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
+use edla::sim::world::PlanetModel;
+
+fn render(c: &mut Criterion) {
+    let sc = edla::sim::preset("fire-ii").unwrap().scenario();
+    let traj = sc.run();
+    let extra: Vec<(String, edla::sim::Trajectory)> = PlanetModel::ALL
+        .into_iter()
+        .filter(|&m| m != sc.world.model)
+        .map(|m| (m.id().to_string(), sc.with_model(m).run()))
+        .collect();
+    let refs: Vec<(String, &edla::sim::Trajectory)> =
+        extra.iter().map(|(l, t)| (l.clone(), t)).collect();
+    let fig = Figure::new(&traj, &refs, None, View::All, Theme::new(ThemeKind::Light));
+    let gpu = Gpu::headless().expect("a wgpu adapter");
+    eprintln!("{}", gpu.describe());
+    let mut group = c.benchmark_group("render");
+    group.sample_size(10);
+    for msaa in [1, 4] {
+        let mut r = OffscreenRenderer::new(&gpu, 1600, 900, msaa).unwrap();
+        group.bench_function(format!("figure-1600x900-msaa{msaa}"), |b| {
+            b.iter(|| black_box(r.render(&gpu, &fig).unwrap()))
+        });
+    }
+    group.finish();
+    c.bench_function("figure-build/fire-ii", |b| {
+        b.iter(|| {
+            black_box(Figure::new(
+                &traj,
+                &refs,
+                None,
+                View::All,
+                Theme::new(ThemeKind::Light),
+            ))
+        })
+    });
+}
+
+criterion_group!(benches, render);
+criterion_main!(benches);

@@ -1,0 +1,201 @@
+//! `edla render`: fly a scenario and draw its figure offscreen into a PNG.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::{Args, ValueEnum};
+
+use super::{CliError, ScenarioSource};
+use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
+use crate::sim::Scenario;
+use crate::sim::trajectory::Trajectory;
+use crate::sim::world::PlanetModel;
+
+/// Largest image side accepted on the command line (px).
+const MAX_SIDE_PX: u32 = 8192;
+
+/// `edla render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The scenario.
+    #[command(flatten)]
+    pub source: ScenarioSource,
+    /// The PNG to write.
+    #[arg(long, value_name = "PNG")]
+    pub out: PathBuf,
+    /// Image size WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1600x900", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// What to draw.
+    #[arg(long, value_enum, default_value_t = ViewArg::All)]
+    pub view: ViewArg,
+    /// Mark this time (s since start) on the globe and the plots.
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub time: Option<f64>,
+    /// Colour theme (light is the figure theme for lecture notes).
+    #[arg(long, value_enum, default_value_t = ThemeArg::Light)]
+    pub theme: ThemeArg,
+    /// Curves overlaid on the plots: the same scenario flown with the lecture notes' other
+    /// models (`models`), or none.
+    #[arg(long, value_enum, default_value_t = OverlayArg::Models)]
+    pub overlays: OverlayArg,
+    /// Multisample antialiasing samples (1 or 4).
+    #[arg(long, default_value_t = 4, value_parser = parse_msaa)]
+    pub msaa: u32,
+    /// Print the graphics adapter in use.
+    #[arg(long)]
+    pub verbose: bool,
+}
+
+/// `--view`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ViewArg {
+    /// The globe alone.
+    Globe,
+    /// The plots alone.
+    Plots,
+    /// Globe and plots.
+    All,
+}
+
+/// `--theme`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ThemeArg {
+    /// White background.
+    Light,
+    /// Dark background.
+    Dark,
+}
+
+/// `--overlays`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OverlayArg {
+    /// The other models of the lecture notes (rotating / non-rotating / flat).
+    Models,
+    /// Only the scenario itself.
+    None,
+}
+
+fn parse_msaa(s: &str) -> Result<u32, String> {
+    match s {
+        "1" => Ok(1),
+        "4" => Ok(4),
+        _ => Err(format!("{s:?}: allowed 1 or 4")),
+    }
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let err = || {
+        format!(
+            "{s:?}: expected WIDTHxHEIGHT in pixels, each side in [64, {MAX_SIDE_PX}] (e.g. 1600x900)"
+        )
+    };
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(err)?;
+    let (w, h): (u32, u32) = (
+        w.trim().parse().map_err(|_| err())?,
+        h.trim().parse().map_err(|_| err())?,
+    );
+    if !(64..=MAX_SIDE_PX).contains(&w) || !(64..=MAX_SIDE_PX).contains(&h) {
+        return Err(err());
+    }
+    Ok((w, h))
+}
+
+impl RenderArgs {
+    /// The default figure's options, writing to `out` (used by `simulate --png`).
+    pub fn defaults_for(out: PathBuf) -> Self {
+        Self {
+            source: ScenarioSource {
+                file: None,
+                preset: None,
+            },
+            out,
+            size: (1600, 900),
+            view: ViewArg::All,
+            time: None,
+            theme: ThemeArg::Light,
+            overlays: OverlayArg::Models,
+            msaa: 4,
+            verbose: false,
+        }
+    }
+}
+
+/// Runs `edla render`.
+pub fn run(a: &RenderArgs) -> Result<String, CliError> {
+    let sc = a.source.load()?;
+    let traj = sc.run();
+    let mut text = format!("{}: {}\n", sc.name, traj.stop_reason.describe());
+    text.push_str(&render_to_file(&sc, &traj, a)?);
+    Ok(text)
+}
+
+/// The model variants to overlay.
+fn overlays(sc: &Scenario, which: OverlayArg) -> Vec<(String, Trajectory)> {
+    match which {
+        OverlayArg::None => Vec::new(),
+        OverlayArg::Models => PlanetModel::ALL
+            .into_iter()
+            .filter(|&m| m != sc.world.model)
+            .map(|m| (m.id().to_string(), sc.with_model(m).run()))
+            .collect(),
+    }
+}
+
+/// Draws the figure of `traj` and writes it to `a.out`; returns a line for the user.
+pub fn render_to_file(
+    sc: &Scenario,
+    traj: &Trajectory,
+    a: &RenderArgs,
+) -> Result<String, CliError> {
+    let end = traj.summary.final_sample.t_s;
+    if let Some(t) = a.time
+        && !(t.is_finite() && (0.0..=end).contains(&t))
+    {
+        return Err(CliError(format!(
+            "--time {t}: out of range: allowed [0, {end:.3}] s (the run's duration)"
+        )));
+    }
+    let gpu = Gpu::headless().map_err(|e| CliError(e.to_string()))?;
+    let mut text = String::new();
+    if a.verbose {
+        text.push_str(&gpu.describe());
+        text.push('\n');
+    }
+    let extra = overlays(sc, a.overlays);
+    let refs: Vec<(String, &Trajectory)> = extra.iter().map(|(l, t)| (l.clone(), t)).collect();
+    let view = match a.view {
+        ViewArg::Globe => View::Globe,
+        ViewArg::Plots => View::Plots,
+        ViewArg::All => View::All,
+    };
+    let theme = Theme::new(match a.theme {
+        ThemeArg::Light => ThemeKind::Light,
+        ThemeArg::Dark => ThemeKind::Dark,
+    });
+    let figure = Figure::new(traj, &refs, a.time, view, theme);
+    let mut r = OffscreenRenderer::new(&gpu, a.size.0, a.size.1, a.msaa)
+        .map_err(|e| CliError(e.to_string()))?;
+    let t0 = Instant::now();
+    let img = r
+        .render(&gpu, &figure)
+        .map_err(|e| CliError(e.to_string()))?;
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError(format!(
+                "--out {}: cannot create folder: {e}",
+                dir.display()
+            ))
+        })?;
+    }
+    img.save_png(&a.out)
+        .map_err(|e| CliError(format!("--out: {e}")))?;
+    text.push_str(&format!(
+        "wrote {} ({}x{} px, rendered in {ms:.0} ms after device set-up)\n",
+        a.out.display(),
+        img.width,
+        img.height
+    ));
+    Ok(text)
+}

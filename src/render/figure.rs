@@ -1,0 +1,286 @@
+//! The figure: an egui layout of the globe (a wgpu paint callback) and the four plots, the same
+//! picture in a window, a browser canvas or an offscreen PNG.
+
+use std::sync::Arc;
+
+use egui::{Color32, FontId, Pos2, Rect, Stroke, Vec2};
+use glam::Vec2 as GVec2;
+
+use super::camera::OrbitCamera;
+use super::globe::GlobeCallback;
+use super::plots::{Curve, CurveStyle, PlotKind, PlotMarker, PlotSpec, show_plot};
+use super::scene::{GlobeScene, MarkerKind};
+use super::theme::Theme;
+use crate::sim::trajectory::Trajectory;
+use crate::sim::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
+
+/// Which parts the figure shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum View {
+    /// The globe alone.
+    Globe,
+    /// The four plots alone.
+    Plots,
+    /// Globe and plots side by side.
+    #[default]
+    All,
+}
+
+impl View {
+    /// Parses `globe | plots | all`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "globe" => Some(Self::Globe),
+            "plots" => Some(Self::Plots),
+            "all" => Some(Self::All),
+            _ => None,
+        }
+    }
+}
+
+/// Points per curve in the plots (resampled from the continuous output).
+const CURVE_POINTS: usize = 600;
+
+/// A figure ready to lay out.
+#[derive(Clone)]
+pub struct Figure {
+    /// Heading: the scenario name.
+    pub title: String,
+    /// One line of key results.
+    pub summary: String,
+    /// The globe's content.
+    pub scene: Arc<GlobeScene>,
+    /// The globe's camera.
+    pub camera: OrbitCamera,
+    /// The four plots.
+    pub plots: Vec<PlotSpec>,
+    /// Which parts to show.
+    pub view: View,
+    /// Colours.
+    pub theme: Theme,
+}
+
+impl Figure {
+    /// The figure of `traj` (the current run) with `overlays` (label, trajectory) dashed beside
+    /// it, and a cursor at `time_s`.
+    pub fn new(
+        traj: &Trajectory,
+        overlays: &[(String, &Trajectory)],
+        time_s: Option<f64>,
+        view: View,
+        theme: Theme,
+    ) -> Self {
+        let scene = GlobeScene::new(traj, time_s);
+        let camera = OrbitCamera::framing(&scene.path);
+        let mut curves = vec![Curve::of(
+            format!("{} ({})", traj.name, traj.world.model.id()),
+            traj,
+            CurveStyle::Solid,
+            CURVE_POINTS,
+        )];
+        for (label, t) in overlays {
+            curves.push(Curve::of(
+                label.clone(),
+                t,
+                CurveStyle::Dashed,
+                CURVE_POINTS,
+            ));
+        }
+        let s = &traj.summary;
+        let cursor_sample = time_s.and_then(|t| traj.sample_at(t.clamp(0.0, s.final_sample.t_s)));
+        let plots = PlotKind::ALL
+            .iter()
+            .map(|&kind| {
+                let mut markers = Vec::new();
+                let mut mark = |label: String, t: f64, color: Color32| {
+                    if let Some(x) = traj.sample_at(t) {
+                        markers.push(PlotMarker {
+                            label,
+                            at: kind.point(&x),
+                            color,
+                        });
+                    }
+                };
+                let g = format!("peak {:.1} g", s.peak_deceleration.value);
+                let q = format!("peak {:.0} W/cm²", w_m2_to_w_cm2(s.peak_heat_flux.value));
+                match kind {
+                    PlotKind::AltitudeSpeed => {
+                        mark(q, s.peak_heat_flux.t_s, theme.heating);
+                        mark(g, s.peak_deceleration.t_s, theme.deceleration);
+                    }
+                    PlotKind::Deceleration => mark(g, s.peak_deceleration.t_s, theme.deceleration),
+                    PlotKind::HeatFlux => mark(q, s.peak_heat_flux.t_s, theme.heating),
+                    PlotKind::HeatLoad => {}
+                }
+                PlotSpec {
+                    kind,
+                    curves: curves.clone(),
+                    markers,
+                    cursor: cursor_sample.map(|x| kind.point(&x)),
+                    legend: kind == PlotKind::AltitudeSpeed,
+                }
+            })
+            .collect();
+        let summary = format!(
+            "{} · {} · peak {:.1} g at {:.1} km · peak {:.0} W/cm² at {:.1} km · heat load {:.0} J/cm² · {}",
+            traj.world.planet.name,
+            traj.world.model.id(),
+            s.peak_deceleration.value,
+            m_to_km(s.peak_deceleration.alt_m),
+            w_m2_to_w_cm2(s.peak_heat_flux.value),
+            m_to_km(s.peak_heat_flux.alt_m),
+            j_m2_to_j_cm2(s.heat_load_j_m2),
+            traj.stop_reason.describe(),
+        );
+        Self {
+            title: traj.name.clone(),
+            summary,
+            scene: Arc::new(scene),
+            camera,
+            plots,
+            view,
+            theme,
+        }
+    }
+
+    /// Lays the figure out in `ui` (its whole available rectangle).
+    pub fn ui(&self, ui: &mut egui::Ui) {
+        ui.visuals_mut().override_text_color = Some(self.theme.text);
+        egui::Panel::top("figure_title").show(ui, |ui| {
+            ui.add_space(2.0);
+            ui.label(egui::RichText::new(&self.title).heading().strong());
+            ui.label(&self.summary);
+            ui.add_space(2.0);
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            let full = ui.available_rect_before_wrap();
+            match self.view {
+                View::Globe => self.globe_ui(ui, full),
+                View::Plots => self.plots_ui(ui, full),
+                View::All => {
+                    let split = full.left() + full.width() * 0.48;
+                    let (left, right) = (
+                        Rect::from_min_max(full.min, Pos2::new(split - 4.0, full.max.y)),
+                        Rect::from_min_max(Pos2::new(split + 4.0, full.min.y), full.max),
+                    );
+                    self.globe_ui(ui, left);
+                    self.plots_ui(ui, right);
+                }
+            }
+        });
+    }
+
+    /// The 2×2 grid of plots in `rect`.
+    fn plots_ui(&self, ui: &mut egui::Ui, rect: Rect) {
+        let gap = 10.0;
+        let cell = Vec2::new((rect.width() - gap) / 2.0, (rect.height() - gap) / 2.0);
+        for (i, spec) in self.plots.iter().enumerate() {
+            let (row, col) = (i / 2, i % 2);
+            let min =
+                rect.min + Vec2::new(col as f32 * (cell.x + gap), row as f32 * (cell.y + gap));
+            let r = Rect::from_min_size(min, cell);
+            let mut child = ui.new_child(egui::UiBuilder::new().max_rect(r));
+            show_plot(
+                &mut child,
+                ("figure_plot", i),
+                spec,
+                &self.theme,
+                cell,
+                false,
+            );
+        }
+    }
+
+    /// The globe in `rect`, with markers and captions painted over it.
+    pub fn globe_ui(&self, ui: &mut egui::Ui, rect: Rect) {
+        let ppp = ui.ctx().pixels_per_point();
+        ui.painter().rect_filled(rect, 0.0, self.theme.space);
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            GlobeCallback {
+                camera: self.camera,
+                scene: self.scene.clone(),
+                theme: self.theme,
+                viewport_px: [rect.width() * ppp, rect.height() * ppp],
+            },
+        ));
+        let painter = ui.painter_at(rect);
+        let theme = &self.theme;
+        let font = FontId::proportional(13.0);
+        let mut placed: Vec<Rect> = Vec::new();
+        for m in &self.scene.markers {
+            if self.camera.occluded(m.position) {
+                continue;
+            }
+            let Some(p) = self.camera.project(
+                m.position,
+                GVec2::new(rect.min.x, rect.min.y),
+                GVec2::new(rect.width(), rect.height()),
+            ) else {
+                continue;
+            };
+            let p = Pos2::new(p.x, p.y);
+            if !rect.contains(p) {
+                continue;
+            }
+            let color = marker_color(theme, m.kind);
+            painter.circle(p, 5.5, color, Stroke::new(1.5, theme.label_bg.to_opaque()));
+            placed.push(Rect::from_center_size(p, Vec2::splat(11.0)));
+            // The first of eight positions around the marker where the label overlaps no other
+            // label or marker and stays inside the view.
+            let galley = painter.layout_no_wrap(m.label.clone(), font.clone(), color);
+            let size = galley.size();
+            let candidates = [
+                (1.0, -1.0),
+                (1.0, 1.0),
+                (-1.0, -1.0),
+                (-1.0, 1.0),
+                (1.0, 0.0),
+                (-1.0, 0.0),
+                (0.0, -1.6),
+                (0.0, 1.6),
+            ];
+            let label_rect = candidates
+                .iter()
+                .map(|&(dx, dy)| {
+                    let c = p + Vec2::new(dx * (9.0 + size.x * 0.5), dy * (9.0 + size.y * 0.5));
+                    Rect::from_center_size(c, size)
+                })
+                .find(|r| {
+                    rect.contains_rect(*r) && placed.iter().all(|o| !o.expand(2.0).intersects(*r))
+                })
+                .unwrap_or_else(|| Rect::from_min_size(p + Vec2::new(9.0, 9.0), size));
+            placed.push(label_rect);
+            painter.rect_filled(label_rect.expand(2.0), 3.0, theme.label_bg);
+            painter.galley(label_rect.min, galley, color);
+        }
+        // Captions: planet, exaggeration, legend of the lines.
+        let caption = format!(
+            "{} · trajectory altitude ×{} · ground track on the surface · grid every 30°",
+            self.scene_planet_name(),
+            self.scene.altitude_exaggeration
+        );
+        let galley = painter.layout_no_wrap(caption, font, theme.text);
+        let r = Rect::from_min_size(
+            rect.left_bottom() + Vec2::new(8.0, -8.0 - galley.size().y),
+            galley.size(),
+        );
+        painter.rect_filled(r.expand(3.0), 3.0, theme.label_bg);
+        painter.galley(r.min, galley, theme.text);
+    }
+
+    fn scene_planet_name(&self) -> &str {
+        self.summary.split(" · ").next().unwrap_or("")
+    }
+}
+
+/// Marker colour by kind.
+pub fn marker_color(theme: &Theme, kind: MarkerKind) -> Color32 {
+    match kind {
+        MarkerKind::Start => theme.start,
+        MarkerKind::PeakHeating => theme.heating,
+        MarkerKind::PeakDeceleration => theme.deceleration,
+        MarkerKind::Stop => theme.stop,
+        MarkerKind::Current => theme.current,
+    }
+}

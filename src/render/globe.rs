@@ -1,0 +1,449 @@
+//! The globe in wgpu: a lit, tessellated sphere with Earth's land mask and a grid, and thick
+//! antialiased polylines for the trajectory and ground track, drawn inside egui's render pass
+//! through an `egui_wgpu` paint callback (depth tested: the far side is hidden).
+//!
+//! egui's renderer is created with a depth format (`RendererOptions::depth_stencil_format`); its
+//! own pipeline ignores depth, ours test and write it. The pass that renders egui must carry a
+//! depth attachment of [`DEPTH_FORMAT`] cleared to 1.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Vec3, Vec4};
+use wgpu::util::DeviceExt as _;
+
+use super::camera::OrbitCamera;
+use super::land::{earth_rings, land_mask};
+use super::scene::GlobeScene;
+use super::theme::Theme;
+
+/// Depth format of every pass the globe is drawn in.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Land mask size (equirectangular): ~20 km per texel at the equator.
+const MASK_WIDTH: usize = 2048;
+const MASK_HEIGHT: usize = 1024;
+/// Sphere tessellation: chord sag 1 − cos(π/128) ≈ 3e-4 radii, below the ground-track lift.
+const SPHERE_SEGMENTS: u32 = 128;
+const SPHERE_RINGS: u32 = 64;
+
+/// Uniform block shared by `globe.wgsl` and `lines.wgsl` (layouts must match).
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct GlobeUniforms {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light: [f32; 4],
+    ocean: [f32; 4],
+    land: [f32; 4],
+    grid: [f32; 4],
+    viewport: [f32; 4],
+}
+
+/// One polyline segment (an instance of `lines.wgsl`): 44 bytes, attributes packed in order.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct SegmentInstance {
+    p0: [f32; 3],
+    width_px: f32,
+    p1: [f32; 3],
+    color: [f32; 4],
+}
+
+/// Long-lived GPU resources of the globe, kept in egui-wgpu's callback resources.
+pub struct GlobeResources {
+    sphere_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    sphere_bind_group: wgpu::BindGroup,
+    line_bind_group: wgpu::BindGroup,
+    uniforms: wgpu::Buffer,
+    sphere_vertices: wgpu::Buffer,
+    sphere_indices: wgpu::Buffer,
+    sphere_index_count: u32,
+    segments: wgpu::Buffer,
+    segment_capacity: usize,
+    segment_count: u32,
+}
+
+impl GlobeResources {
+    /// Creates the pipelines for a pass with colour format `color_format` and `msaa_samples`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        color_format: wgpu::TextureFormat,
+        msaa_samples: u32,
+    ) -> Self {
+        let globe_shader =
+            device.create_shader_module(wgpu::include_wgsl!("../../shaders/globe.wgsl"));
+        let line_shader =
+            device.create_shader_module(wgpu::include_wgsl!("../../shaders/lines.wgsl"));
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globe uniforms"),
+            size: std::mem::size_of::<GlobeUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+
+        // The land mask, rasterised once from the vendored outlines.
+        let mask = land_mask(&earth_rings(), MASK_WIDTH, MASK_HEIGHT);
+        let mask_texture = device.create_texture_with_data(
+            queue,
+            &wgpu::TextureDescriptor {
+                label: Some("land mask"),
+                size: wgpu::Extent3d {
+                    width: MASK_WIDTH as u32,
+                    height: MASK_HEIGHT as u32,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::R8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            &mask,
+        );
+        let mask_view = mask_texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("land mask sampler"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
+        let uniform_entry = wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GlobeUniforms>() as u64),
+            },
+            count: None,
+        };
+        let sphere_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globe bind group layout"),
+            entries: &[
+                uniform_entry,
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let line_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("line bind group layout"),
+            entries: &[uniform_entry],
+        });
+        let sphere_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globe bind group"),
+            layout: &sphere_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&mask_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+            ],
+        });
+        let line_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("line bind group"),
+            layout: &line_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+
+        let constants = [(
+            "OUTPUT_NEEDS_SRGB_ENCODE",
+            if color_format.is_srgb() { 0.0 } else { 1.0 },
+        )];
+        let options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..Default::default()
+        };
+        let multisample = wgpu::MultisampleState {
+            count: msaa_samples.max(1),
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        };
+
+        let sphere_pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("globe pipeline layout"),
+            bind_group_layouts: &[Some(&sphere_layout)],
+            immediate_size: 0,
+        });
+        let sphere_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("globe sphere"),
+            layout: Some(&sphere_pl),
+            vertex: wgpu::VertexState {
+                module: &globe_shader,
+                entry_point: Some("vs_sphere"),
+                compilation_options: options.clone(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: 12,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x3],
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                cull_mode: Some(wgpu::Face::Back),
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample,
+            fragment: Some(wgpu::FragmentState {
+                module: &globe_shader,
+                entry_point: Some("fs_sphere"),
+                compilation_options: options.clone(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: color_format,
+                    blend: Some(wgpu::BlendState::REPLACE),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+
+        let line_pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("line pipeline layout"),
+            bind_group_layouts: &[Some(&line_layout)],
+            immediate_size: 0,
+        });
+        let line_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("globe polylines"),
+            layout: Some(&line_pl),
+            vertex: wgpu::VertexState {
+                module: &line_shader,
+                entry_point: Some("vs_line"),
+                compilation_options: options.clone(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<SegmentInstance>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32, 2 => Float32x3, 3 => Float32x4],
+                })],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(false),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample,
+            fragment: Some(wgpu::FragmentState {
+                module: &line_shader,
+                entry_point: Some("fs_line"),
+                compilation_options: options,
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: color_format,
+                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+
+        let (positions, indices) = uv_sphere(SPHERE_SEGMENTS, SPHERE_RINGS);
+        let sphere_vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sphere vertices"),
+            contents: bytemuck::cast_slice(&positions),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let sphere_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sphere indices"),
+            contents: bytemuck::cast_slice(&indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        let segment_capacity = 2048;
+        let segments = Self::segment_buffer(device, segment_capacity);
+        Self {
+            sphere_pipeline,
+            line_pipeline,
+            sphere_bind_group,
+            line_bind_group,
+            uniforms,
+            sphere_vertices,
+            sphere_indices,
+            sphere_index_count: indices.len() as u32,
+            segments,
+            segment_capacity,
+            segment_count: 0,
+        }
+    }
+
+    fn segment_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("polyline segments"),
+            size: (capacity * std::mem::size_of::<SegmentInstance>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+}
+
+/// One frame of the globe view: camera, scene and theme, handed to egui as a paint callback.
+pub struct GlobeCallback {
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// What to draw.
+    pub scene: std::sync::Arc<GlobeScene>,
+    /// Colours.
+    pub theme: Theme,
+    /// Size of the callback's rectangle in physical pixels (prepare gets no paint info).
+    pub viewport_px: [f32; 2],
+}
+
+impl GlobeCallback {
+    fn uniforms(&self) -> GlobeUniforms {
+        let aspect = self.viewport_px[0] / self.viewport_px[1].max(1.0);
+        let eye = self.camera.eye();
+        // A head light, raised and to the left of the camera, so the side facing the viewer
+        // (where the trajectory is framed) is lit.
+        let right = eye.cross(Vec3::Y).normalize_or(Vec3::X);
+        let light = (eye.normalize() + Vec3::Y * 0.45 - right * 0.35).normalize();
+        let tint = Vec3::from(self.scene.tint_rgb);
+        let (ocean, land) = if self.scene.earth_land {
+            (self.theme.ocean_rgb, self.theme.land_rgb)
+        } else {
+            (tint, tint)
+        };
+        GlobeUniforms {
+            view_proj: self.camera.view_projection(aspect).to_cols_array_2d(),
+            eye: eye.extend(1.0).into(),
+            light: light.extend(self.theme.ambient).into(),
+            ocean: ocean
+                .extend(if self.scene.earth_land { 1.0 } else { 0.0 })
+                .into(),
+            land: land.extend(1.0).into(),
+            grid: self.theme.grid_rgb.extend(self.theme.grid_alpha).into(),
+            viewport: Vec4::new(self.viewport_px[0], self.viewport_px[1], 0.0, 0.0).into(),
+        }
+    }
+
+    fn segments(&self) -> Vec<SegmentInstance> {
+        let mut out = Vec::with_capacity(self.scene.path.len() + self.scene.ground_track.len());
+        let mut add = |pts: &[Vec3], width_px: f32, color: [f32; 4]| {
+            for w in pts.windows(2) {
+                out.push(SegmentInstance {
+                    p0: w[0].into(),
+                    width_px,
+                    p1: w[1].into(),
+                    color,
+                });
+            }
+        };
+        let ppp = 1.0f32.max(self.viewport_px[1] / 720.0);
+        add(
+            &self.scene.ground_track,
+            1.5 * ppp,
+            self.theme.ground_track_rgba,
+        );
+        add(&self.scene.path, 3.0 * ppp, self.theme.trajectory_rgba);
+        out
+    }
+}
+
+impl egui_wgpu::CallbackTrait for GlobeCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(res) = resources.get_mut::<GlobeResources>() else {
+            return Vec::new();
+        };
+        queue.write_buffer(&res.uniforms, 0, bytemuck::bytes_of(&self.uniforms()));
+        let segs = self.segments();
+        if segs.len() > res.segment_capacity {
+            res.segment_capacity = segs.len().next_power_of_two();
+            res.segments = GlobeResources::segment_buffer(device, res.segment_capacity);
+        }
+        queue.write_buffer(&res.segments, 0, bytemuck::cast_slice(&segs));
+        res.segment_count = segs.len() as u32;
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(res) = resources.get::<GlobeResources>() else {
+            return;
+        };
+        pass.set_pipeline(&res.sphere_pipeline);
+        pass.set_bind_group(0, &res.sphere_bind_group, &[]);
+        pass.set_vertex_buffer(0, res.sphere_vertices.slice(..));
+        pass.set_index_buffer(res.sphere_indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..res.sphere_index_count, 0, 0..1);
+        if res.segment_count > 0 {
+            pass.set_pipeline(&res.line_pipeline);
+            pass.set_bind_group(0, &res.line_bind_group, &[]);
+            pass.set_vertex_buffer(0, res.segments.slice(..));
+            pass.draw(0..6, 0..res.segment_count);
+        }
+    }
+}
+
+/// Unit UV sphere with outward counter-clockwise triangles: (positions, indices).
+fn uv_sphere(segments: u32, rings: u32) -> (Vec<[f32; 3]>, Vec<u32>) {
+    use std::f32::consts::PI;
+    let mut positions = Vec::with_capacity(((segments + 1) * (rings + 1)) as usize);
+    for r in 0..=rings {
+        let theta = PI * r as f32 / rings as f32;
+        for s in 0..=segments {
+            let phi = 2.0 * PI * s as f32 / segments as f32;
+            positions.push([
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                theta.sin() * phi.sin(),
+            ]);
+        }
+    }
+    let row = segments + 1;
+    let mut indices = Vec::with_capacity((segments * rings * 6) as usize);
+    for r in 0..rings {
+        for s in 0..segments {
+            let a = r * row + s;
+            let b = a + row;
+            indices.extend_from_slice(&[a, a + 1, b, a + 1, b + 1, b]);
+        }
+    }
+    (positions, indices)
+}

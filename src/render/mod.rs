@@ -1,0 +1,22 @@
+//! The wgpu renderer: a globe with the trajectory and the trajectory/heating plots, laid out by
+//! egui and painted by egui-wgpu (the globe as a paint callback), so a native window, a browser
+//! canvas and an offscreen texture show the same picture. glam and f32 here; the conversion from
+//! the core's f64 happens in [`scene`] and nowhere else.
+
+pub mod camera;
+pub mod error;
+pub mod figure;
+pub mod globe;
+pub mod gpu;
+pub mod land;
+pub mod offscreen;
+pub mod plots;
+pub mod scene;
+pub mod style;
+pub mod theme;
+
+pub use error::RenderError;
+pub use figure::{Figure, View};
+pub use gpu::Gpu;
+pub use offscreen::{Image, OffscreenRenderer};
+pub use theme::{Theme, ThemeKind};

@@ -1,0 +1,147 @@
+//! What the globe shows, in render space (f32): the trajectory above the surface with an
+//! altitude exaggeration, its ground track, and markers. This is the one place where the core's
+//! f64 data becomes the renderer's f32.
+
+use glam::Vec3;
+
+use super::camera::lat_lon_to_world;
+use crate::sim::trajectory::{Sample, Trajectory};
+
+/// A labelled point on the globe.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    /// Short label drawn beside it.
+    pub label: String,
+    /// Render-space position.
+    pub position: Vec3,
+    /// What it marks.
+    pub kind: MarkerKind,
+}
+
+/// Marker kinds (each has its own colour and shape).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MarkerKind {
+    /// Start of the run.
+    Start,
+    /// Peak stagnation-point heat flux.
+    PeakHeating,
+    /// Peak deceleration.
+    PeakDeceleration,
+    /// End of the run.
+    Stop,
+    /// The current time (`--time`, the app's cursor).
+    Current,
+}
+
+/// The globe's content for one trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GlobeScene {
+    /// Planet tint (linear RGB) for the ocean or the whole sphere.
+    pub tint_rgb: [f32; 3],
+    /// Whether to draw Earth's land masses.
+    pub earth_land: bool,
+    /// Altitude exaggeration factor of the trajectory line.
+    pub altitude_exaggeration: f32,
+    /// Trajectory polyline (render space).
+    pub path: Vec<Vec3>,
+    /// Ground track polyline, just above the surface.
+    pub ground_track: Vec<Vec3>,
+    /// Markers.
+    pub markers: Vec<Marker>,
+}
+
+/// Points per polyline (resampled evenly in time from the continuous output).
+const POLYLINE_POINTS: usize = 400;
+/// Radius of the ground track (planet radii): above the tessellated sphere's chords.
+const GROUND_TRACK_RHO: f32 = 1.002;
+
+/// An altitude exaggeration that lifts the highest point to about 12 % of the radius, rounded
+/// down to 1, 2 or 5 × 10ⁿ, at least 1.
+pub fn auto_exaggeration(max_alt_m: f64, radius_m: f64) -> f32 {
+    if max_alt_m <= 0.0 {
+        return 1.0;
+    }
+    let raw = 0.12 * radius_m / max_alt_m;
+    if raw <= 1.0 {
+        return 1.0;
+    }
+    let decade = 10f64.powf(raw.log10().floor());
+    let nice = [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&v| v <= raw)
+        .unwrap_or(decade);
+    nice as f32
+}
+
+impl GlobeScene {
+    /// The scene of a trajectory; `time_s` adds the current-time marker.
+    pub fn new(traj: &Trajectory, time_s: Option<f64>) -> Self {
+        let planet = &traj.world.planet;
+        let radius = planet.radius_m;
+        let max_alt = traj.samples.iter().map(|s| s.alt_m).fold(0.0, f64::max);
+        let k = auto_exaggeration(max_alt, radius);
+        let lifted = |s: &Sample| {
+            let rho = 1.0 + (k as f64 * s.alt_m.max(0.0) / radius) as f32;
+            lat_lon_to_world(
+                s.lat_rad as f32,
+                s.lon_rad as f32,
+                rho.max(GROUND_TRACK_RHO),
+            )
+        };
+        let ground =
+            |s: &Sample| lat_lon_to_world(s.lat_rad as f32, s.lon_rad as f32, GROUND_TRACK_RHO);
+        let even = traj.resample(POLYLINE_POINTS);
+        let sm = &traj.summary;
+        let mut markers = Vec::new();
+        let mut mark = |label: String, t_s: f64, kind: MarkerKind| {
+            if let Some(s) = traj.sample_at(t_s) {
+                markers.push(Marker {
+                    label,
+                    position: lifted(&s),
+                    kind,
+                });
+            }
+        };
+        mark("start".into(), 0.0, MarkerKind::Start);
+        if sm.peak_heat_flux.value > 0.0 {
+            mark(
+                "peak heat flux".into(),
+                sm.peak_heat_flux.t_s,
+                MarkerKind::PeakHeating,
+            );
+        }
+        if sm.peak_deceleration.value > 0.0 {
+            mark(
+                "peak g".into(),
+                sm.peak_deceleration.t_s,
+                MarkerKind::PeakDeceleration,
+            );
+        }
+        mark("stop".into(), sm.final_sample.t_s, MarkerKind::Stop);
+        if let Some(t) = time_s {
+            let t = t.clamp(0.0, sm.final_sample.t_s);
+            mark(format!("t = {t:.0} s"), t, MarkerKind::Current);
+        }
+        Self {
+            tint_rgb: planet.tint_rgb,
+            earth_land: planet.id == "earth",
+            altitude_exaggeration: k,
+            path: even.iter().map(lifted).collect(),
+            ground_track: even.iter().map(ground).collect(),
+            markers,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exaggeration_is_a_nice_number() {
+        assert_eq!(auto_exaggeration(120e3, 6.378e6), 5.0);
+        assert_eq!(auto_exaggeration(1000e3, 6.378e6), 1.0);
+        assert_eq!(auto_exaggeration(10e3, 6.378e6), 50.0);
+    }
+}

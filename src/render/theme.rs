@@ -1,0 +1,137 @@
+//! Colours of the figure: light (the lecture-notes figure theme) and dark.
+
+use egui::Color32;
+use glam::Vec3;
+
+/// Light or dark.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ThemeKind {
+    /// White background: figures for lecture notes.
+    #[default]
+    Light,
+    /// Dark background: the app at night.
+    Dark,
+}
+
+/// The colours of one theme (globe colours in linear RGB, plot colours as egui sRGB colours).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Theme {
+    /// Which one.
+    pub kind: ThemeKind,
+    /// Ocean (linear RGB).
+    pub ocean_rgb: Vec3,
+    /// Land (linear RGB).
+    pub land_rgb: Vec3,
+    /// Grid lines (linear RGB).
+    pub grid_rgb: Vec3,
+    /// Grid opacity.
+    pub grid_alpha: f32,
+    /// Ambient light fraction.
+    pub ambient: f32,
+    /// The trajectory line (linear RGBA).
+    pub trajectory_rgba: [f32; 4],
+    /// The ground track (linear RGBA).
+    pub ground_track_rgba: [f32; 4],
+    /// Colours of successive curves in plots (the first is the current run).
+    pub curves: [Color32; 5],
+    /// Peak heating marker.
+    pub heating: Color32,
+    /// Peak deceleration marker.
+    pub deceleration: Color32,
+    /// Start marker.
+    pub start: Color32,
+    /// Stop marker.
+    pub stop: Color32,
+    /// Current-time marker and cursor.
+    pub current: Color32,
+    /// Text.
+    pub text: Color32,
+    /// Label background.
+    pub label_bg: Color32,
+    /// Background of the globe view (space).
+    pub space: Color32,
+}
+
+/// sRGB byte → linear.
+fn lin(c: u8) -> f32 {
+    let c = c as f32 / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+fn rgb(r: u8, g: u8, b: u8) -> Vec3 {
+    Vec3::new(lin(r), lin(g), lin(b))
+}
+
+fn rgba(c: Color32, a: f32) -> [f32; 4] {
+    [lin(c.r()), lin(c.g()), lin(c.b()), a]
+}
+
+impl Theme {
+    /// The theme of a kind.
+    pub fn new(kind: ThemeKind) -> Self {
+        match kind {
+            ThemeKind::Light => Self {
+                kind,
+                ocean_rgb: rgb(160, 196, 228),
+                land_rgb: rgb(214, 200, 160),
+                grid_rgb: rgb(255, 255, 255),
+                grid_alpha: 0.55,
+                ambient: 0.45,
+                trajectory_rgba: rgba(Color32::from_rgb(214, 39, 40), 1.0),
+                ground_track_rgba: rgba(Color32::from_rgb(60, 60, 60), 0.9),
+                curves: [
+                    Color32::from_rgb(31, 119, 180),
+                    Color32::from_rgb(255, 127, 14),
+                    Color32::from_rgb(44, 160, 44),
+                    Color32::from_rgb(148, 103, 189),
+                    Color32::from_rgb(127, 127, 127),
+                ],
+                heating: Color32::from_rgb(214, 39, 40),
+                deceleration: Color32::from_rgb(148, 103, 189),
+                start: Color32::from_rgb(44, 160, 44),
+                stop: Color32::from_rgb(20, 20, 20),
+                current: Color32::from_rgb(255, 127, 14),
+                text: Color32::from_rgb(20, 20, 20),
+                label_bg: Color32::from_rgba_unmultiplied(255, 255, 255, 215),
+                space: Color32::from_rgb(232, 236, 242),
+            },
+            ThemeKind::Dark => Self {
+                kind,
+                ocean_rgb: rgb(22, 48, 86),
+                land_rgb: rgb(70, 92, 62),
+                grid_rgb: rgb(150, 170, 200),
+                grid_alpha: 0.35,
+                ambient: 0.35,
+                trajectory_rgba: rgba(Color32::from_rgb(255, 120, 60), 1.0),
+                ground_track_rgba: rgba(Color32::from_rgb(230, 230, 230), 0.8),
+                curves: [
+                    Color32::from_rgb(100, 170, 255),
+                    Color32::from_rgb(255, 160, 60),
+                    Color32::from_rgb(110, 210, 110),
+                    Color32::from_rgb(200, 150, 255),
+                    Color32::from_rgb(170, 170, 170),
+                ],
+                heating: Color32::from_rgb(255, 90, 80),
+                deceleration: Color32::from_rgb(200, 150, 255),
+                start: Color32::from_rgb(110, 210, 110),
+                stop: Color32::from_rgb(240, 240, 240),
+                current: Color32::from_rgb(255, 200, 60),
+                text: Color32::from_rgb(235, 235, 235),
+                label_bg: Color32::from_rgba_unmultiplied(20, 20, 20, 200),
+                space: Color32::from_rgb(8, 10, 18),
+            },
+        }
+    }
+
+    /// egui visuals for this theme.
+    pub fn visuals(&self) -> egui::Visuals {
+        match self.kind {
+            ThemeKind::Light => egui::Visuals::light(),
+            ThemeKind::Dark => egui::Visuals::dark(),
+        }
+    }
+}

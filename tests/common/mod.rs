@@ -1,0 +1,6 @@
+//! Helpers shared by the integration tests.
+
+#![allow(dead_code)]
+
+#[cfg(feature = "render")]
+pub mod snapshot;

@@ -1,0 +1,228 @@
+//! The wgpu renderer, for real, on whatever adapter the machine has (in CI: the lavapipe
+//! software Vulkan driver that `.ci/run` installs). No adapter is a failure, never a skip.
+
+#![cfg(feature = "render")]
+
+mod common;
+
+use std::sync::Arc;
+
+use common::snapshot::assert_snapshot;
+use edla::render::camera::{OrbitCamera, lat_lon_to_world};
+use edla::render::globe::GlobeCallback;
+use edla::render::scene::GlobeScene;
+use edla::render::{Figure, Gpu, Image, OffscreenRenderer, Theme, ThemeKind, View};
+use edla::sim::preset;
+use edla::sim::world::PlanetModel;
+use glam::Vec2;
+
+const W: u32 = 800;
+const H: u32 = 450;
+
+fn gpu() -> Gpu {
+    Gpu::headless().expect("a wgpu adapter (CI installs mesa-vulkan-drivers for lavapipe)")
+}
+
+fn figure(id: &str, view: View, overlays: bool) -> Figure {
+    let sc = preset(id).unwrap().scenario();
+    let traj = sc.run();
+    let extra: Vec<(String, edla::sim::Trajectory)> = if overlays {
+        PlanetModel::ALL
+            .into_iter()
+            .filter(|&m| m != sc.world.model)
+            .map(|m| (m.id().to_string(), sc.with_model(m).run()))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let refs: Vec<(String, &edla::sim::Trajectory)> =
+        extra.iter().map(|(l, t)| (l.clone(), t)).collect();
+    Figure::new(&traj, &refs, None, view, Theme::new(ThemeKind::Light))
+}
+
+fn render(gpu: &Gpu, fig: &Figure, msaa: u32) -> Image {
+    let mut r = OffscreenRenderer::new(gpu, W, H, msaa).unwrap();
+    r.render(gpu, fig).unwrap()
+}
+
+#[test]
+fn snapshot_default_scenario_full_figure() {
+    let g = gpu();
+    assert_snapshot(
+        "fire-ii-all",
+        &render(&g, &figure("fire-ii", View::All, true), 4),
+    );
+}
+
+#[test]
+fn snapshot_globe_from_two_camera_angles() {
+    let g = gpu();
+    let mut fig = figure("apollo-skip", View::Globe, false);
+    fig.camera = OrbitCamera {
+        yaw_rad: (-150f32).to_radians(),
+        pitch_rad: 25f32.to_radians(),
+        ..OrbitCamera::default()
+    };
+    assert_snapshot("apollo-skip-globe-pacific", &render(&g, &fig, 4));
+    fig.camera = OrbitCamera {
+        yaw_rad: 10f32.to_radians(),
+        pitch_rad: (-20f32).to_radians(),
+        ..OrbitCamera::default()
+    };
+    assert_snapshot("apollo-skip-globe-africa", &render(&g, &fig, 4));
+}
+
+#[test]
+fn snapshot_plots_with_model_overlays() {
+    let g = gpu();
+    assert_snapshot(
+        "shuttle-glide-plots",
+        &render(&g, &figure("shuttle-glide", View::Plots, true), 4),
+    );
+}
+
+#[test]
+fn same_inputs_give_the_same_bytes() {
+    let g = gpu();
+    let fig = figure("fire-ii", View::All, true);
+    let a = render(&g, &fig, 4);
+    let b = render(&g, &fig, 4);
+    assert!(a.rgba == b.rgba, "two renders of one figure differ");
+    assert_eq!(a.to_png().unwrap(), b.to_png().unwrap());
+}
+
+/// Renders the globe alone filling the whole image, with `scene` and `camera`.
+fn globe_only(gpu: &Gpu, scene: GlobeScene, camera: OrbitCamera) -> Image {
+    let theme = Theme::new(ThemeKind::Light);
+    let mut r = OffscreenRenderer::new(gpu, W, H, 1).unwrap();
+    let scene = Arc::new(scene);
+    r.render_ui(
+        gpu,
+        |ui| {
+            let rect = ui.ctx().content_rect();
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::WHITE);
+            let ppp = ui.ctx().pixels_per_point();
+            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                GlobeCallback {
+                    camera,
+                    scene: scene.clone(),
+                    theme,
+                    viewport_px: [rect.width() * ppp, rect.height() * ppp],
+                },
+            ));
+        },
+        theme.visuals(),
+    )
+    .unwrap()
+}
+
+fn is_white(p: [u8; 4]) -> bool {
+    p[0] > 250 && p[1] > 250 && p[2] > 250
+}
+
+fn is_trajectory_red(p: [u8; 4]) -> bool {
+    p[0] > 150 && p[1] < 90 && p[2] < 90
+}
+
+/// A short straight path from (lat, lon) = (0°, 0°) eastwards at 400 km, no markers.
+fn test_scene() -> GlobeScene {
+    let path: Vec<glam::Vec3> = (0..50)
+        .map(|k| lat_lon_to_world(0.0, (k as f32 * 0.2).to_radians(), 1.0 + 400.0 / 6378.0))
+        .collect();
+    GlobeScene {
+        tint_rgb: [0.2, 0.4, 0.8],
+        earth_land: true,
+        altitude_exaggeration: 1.0,
+        ground_track: Vec::new(),
+        path,
+        markers: Vec::new(),
+    }
+}
+
+#[test]
+fn globe_limb_is_at_the_radius_the_camera_predicts() {
+    // Closed form: a unit sphere seen from distance d with vertical field of view f has an
+    // apparent radius tan(asin(1/d)) / tan(f/2) × H/2 pixels.
+    let g = gpu();
+    let cam = OrbitCamera {
+        yaw_rad: 0.0,
+        pitch_rad: 0.0,
+        distance: 4.2,
+        ..OrbitCamera::default()
+    };
+    let img = globe_only(
+        &g,
+        GlobeScene {
+            path: Vec::new(),
+            ..test_scene()
+        },
+        cam,
+    );
+    let expected = (1.0f32 / 4.2).asin().tan() / (15f32.to_radians()).tan() * H as f32 * 0.5;
+    let (cx, cy) = (W / 2, H / 2);
+    // Along the centre row, leftwards and rightwards: the first white pixel is past the limb.
+    let left = (0..cx).rev().find(|&x| is_white(img.pixel(x, cy))).unwrap();
+    let right = (cx..W).find(|&x| is_white(img.pixel(x, cy))).unwrap();
+    let up = (0..cy).rev().find(|&y| is_white(img.pixel(cx, y))).unwrap();
+    for (name, r) in [
+        ("left", (cx - left) as f32),
+        ("right", (right - cx) as f32),
+        ("up", (cy - up) as f32),
+    ] {
+        assert!(
+            (r - expected).abs() <= 2.0,
+            "{name} limb at {r} px, expected {expected:.1}"
+        );
+    }
+}
+
+#[test]
+fn trajectory_start_is_drawn_at_the_projected_pixel_of_its_latitude_and_longitude() {
+    let g = gpu();
+    // Looking at (0°, 0°) from above: the start projects to the image centre by construction
+    // of an orbit camera; an off-centre view checks the projection itself.
+    for (yaw_deg, pitch_deg) in [(0.0f32, 0.0f32), (8.0, 6.0)] {
+        let cam = OrbitCamera {
+            yaw_rad: yaw_deg.to_radians(),
+            pitch_rad: pitch_deg.to_radians(),
+            distance: 2.0,
+            ..OrbitCamera::default()
+        };
+        let scene = test_scene();
+        let start = scene.path[0];
+        let img = globe_only(&g, scene, cam);
+        let want = cam
+            .project(start, Vec2::ZERO, Vec2::new(W as f32, H as f32))
+            .unwrap();
+        if yaw_deg == 0.0 {
+            assert!((want - Vec2::new(W as f32 / 2.0, H as f32 / 2.0)).length() < 0.01);
+        }
+        // The red pixels of the path nearest to the expected start: the path goes east from
+        // the start, so the westernmost red pixel near `want` is the start.
+        let mut best = None::<(f32, Vec2)>;
+        for y in 0..H {
+            for x in 0..W {
+                if is_trajectory_red(img.pixel(x, y)) {
+                    let p = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                    let d = (p - want).length();
+                    if best.is_none_or(|b| d < b.0) {
+                        best = Some((d, p));
+                    }
+                }
+            }
+        }
+        let (d, p) = best.unwrap_or_else(|| {
+            let out = std::env::temp_dir().join("edla-start-marker.png");
+            img.save_png(&out).unwrap();
+            panic!(
+                "no red trajectory pixels; image written to {}",
+                out.display()
+            )
+        });
+        assert!(
+            d <= 2.0,
+            "view ({yaw_deg}°, {pitch_deg}°): nearest path pixel {p} is {d:.2} px from the projected start {want}"
+        );
+    }
+}
