@@ -5,12 +5,16 @@
 //! - [`sim`]: the simulation core (f64, SI units, no graphics): planets, atmospheres, vehicles,
 //!   the equations of motion and their particular cases, integrators with events, heating, the
 //!   closed-form theory, scenario files and trajectories.
-//! - [`cli`]: the `edla` command line (simulate, presets).
+//! - `render` (feature `render`): the wgpu renderer of the globe and plots, offscreen to PNG.
+//! - `app` (feature `app`): the interactive egui app, native and in the browser.
+//! - [`cli`]: the `edla` command line (simulate, presets, render, app).
 //!
 //! Data flows one way: a scenario (TOML, preset) is parsed and validated into
 //! [`sim::Scenario`], flown by [`sim::propagate`] into a [`sim::Trajectory`], and printed or
 //! exported.
 
+#[cfg(feature = "app")]
+pub mod app;
 pub mod cli;
 #[cfg(feature = "render")]
 pub mod render;

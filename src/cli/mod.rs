@@ -34,6 +34,14 @@ pub enum Command {
     /// Fly a scenario and draw the figure (globe, trajectory, plots) into a PNG, offscreen.
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
+    /// Open the interactive simulator in a window.
+    #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+    App {
+        /// Start with this preset, or with a query string like the web page's
+        /// (`preset=apollo-skip&bank_deg=60`).
+        #[arg(long, default_value = "")]
+        query: String,
+    },
 }
 
 /// Where the scenario comes from.
@@ -127,6 +135,12 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
         }
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
+        #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+        Command::App { query } => {
+            let st = crate::app::url::state_from_query(&query);
+            crate::app::native::run(st).map_err(|e| CliError(format!("app: {e}")))?;
+            Ok(String::new())
+        }
     }
 }
 

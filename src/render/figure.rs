@@ -143,6 +143,19 @@ impl Figure {
         }
     }
 
+    /// Moves the time cursor to `time_s` on the plots and the globe (`traj` is the figure's
+    /// current run), without rebuilding the curves.
+    pub fn set_time(&mut self, traj: &Trajectory, time_s: f64) {
+        let Some(x) = traj.sample_at(time_s) else {
+            return;
+        };
+        for p in &mut self.plots {
+            p.cursor = Some(p.kind.point(&x));
+        }
+        let scene = Arc::make_mut(&mut self.scene);
+        scene.set_current(traj, time_s);
+    }
+
     /// Lays the figure out in `ui` (its whole available rectangle).
     pub fn ui(&self, ui: &mut egui::Ui) {
         ui.visuals_mut().override_text_color = Some(self.theme.text);

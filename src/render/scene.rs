@@ -75,6 +75,24 @@ pub fn auto_exaggeration(max_alt_m: f64, radius_m: f64) -> f32 {
 }
 
 impl GlobeScene {
+    /// Moves (or adds) the current-time marker to `time_s` on `traj`.
+    pub fn set_current(&mut self, traj: &Trajectory, time_s: f64) {
+        self.markers.retain(|m| m.kind != MarkerKind::Current);
+        let radius = traj.world.planet.radius_m;
+        if let Some(s) = traj.sample_at(time_s) {
+            let rho = 1.0 + (self.altitude_exaggeration as f64 * s.alt_m.max(0.0) / radius) as f32;
+            self.markers.push(Marker {
+                label: format!("t = {time_s:.0} s"),
+                position: lat_lon_to_world(
+                    s.lat_rad as f32,
+                    s.lon_rad as f32,
+                    rho.max(GROUND_TRACK_RHO),
+                ),
+                kind: MarkerKind::Current,
+            });
+        }
+    }
+
     /// The scene of a trajectory; `time_s` adds the current-time marker.
     pub fn new(traj: &Trajectory, time_s: Option<f64>) -> Self {
         let planet = &traj.world.planet;

@@ -1,0 +1,145 @@
+//! The inputs a student can move: each with its label, unit, range, step and a tooltip that says
+//! what it is and its formula. One table serves the sliders, the URL parameters and their
+//! validation.
+
+/// One adjustable input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputSpec {
+    /// URL parameter and id (`speed_km_s`), units in the name.
+    pub key: &'static str,
+    /// Label beside the slider.
+    pub label: &'static str,
+    /// Unit shown after the value.
+    pub unit: &'static str,
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+    /// Logarithmic slider.
+    pub logarithmic: bool,
+    /// Tooltip: what it is, its unit, its formula.
+    pub help: &'static str,
+}
+
+/// Index of each input in [`INPUTS`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// Entry speed (km/s).
+    Speed = 0,
+    /// Flight-path angle (deg).
+    FlightPath,
+    /// Entry altitude (km).
+    Altitude,
+    /// Ballistic coefficient (kg/m²).
+    Beta,
+    /// Lift-to-drag ratio.
+    LiftToDrag,
+    /// Bank angle (deg).
+    Bank,
+    /// Nose radius (m).
+    NoseRadius,
+}
+
+/// The inputs, in panel order.
+pub const INPUTS: [InputSpec; 7] = [
+    InputSpec {
+        key: "speed_km_s",
+        label: "Entry speed",
+        unit: "km/s",
+        min: 0.5,
+        max: 16.0,
+        logarithmic: false,
+        help: "V_E, the speed relative to the rotating planet at the entry interface (km/s). Circular orbit speed at 120 km on Earth is √(μ/r) ≈ 7.8 km/s; lunar return ≈ 11 km/s.",
+    },
+    InputSpec {
+        key: "flight_path_deg",
+        label: "Flight-path angle",
+        unit: "°",
+        min: -90.0,
+        max: 10.0,
+        logarithmic: false,
+        help: "γ_E, the angle of the velocity below (negative) or above the local horizontal at entry (degrees). Allen–Eggers: peak deceleration V_E² sin|γ| / (2 e H) grows with it.",
+    },
+    InputSpec {
+        key: "altitude_km",
+        label: "Entry altitude",
+        unit: "km",
+        min: 20.0,
+        max: 400.0,
+        logarithmic: false,
+        help: "h_E, the altitude of the entry interface where the run starts (km). A skip-out is declared when the vehicle climbs back through it.",
+    },
+    InputSpec {
+        key: "ballistic_coefficient_kg_m2",
+        label: "Ballistic coefficient",
+        unit: "kg/m²",
+        min: 1.0,
+        max: 20000.0,
+        logarithmic: true,
+        help: "β = m / (C_D S) (kg/m²): mass per unit drag area. A high β decelerates lower in the atmosphere; peak deceleration of a ballistic entry does not depend on it. Changing β changes the mass, keeping C_D and S.",
+    },
+    InputSpec {
+        key: "lift_to_drag",
+        label: "Lift-to-drag ratio",
+        unit: "",
+        min: 0.0,
+        max: 3.0,
+        logarithmic: false,
+        help: "L/D = C_L / C_D (dimensionless). 0: ballistic; ≈ 0.3: capsule; ≈ 1: Shuttle at hypersonic speed. Equilibrium glide range R = (r/2)(L/D) ln[1/(1 − V²/(g r))].",
+    },
+    InputSpec {
+        key: "bank_deg",
+        label: "Bank angle",
+        unit: "°",
+        min: -180.0,
+        max: 180.0,
+        logarithmic: false,
+        help: "σ, the rotation of the lift vector about the velocity (degrees): 0 = lift up, 90 = lift sideways (turns right, towards East flying North), 180 = lift down. Vertical lift is L cos σ.",
+    },
+    InputSpec {
+        key: "nose_radius_m",
+        label: "Nose radius",
+        unit: "m",
+        min: 0.01,
+        max: 10.0,
+        logarithmic: true,
+        help: "R_n, the radius of curvature at the stagnation point (m). Sutton–Graves heat flux q = k √(ρ / R_n) V³: a blunter nose heats less.",
+    },
+];
+
+impl Input {
+    /// All inputs in order.
+    pub const ALL: [Input; 7] = [
+        Self::Speed,
+        Self::FlightPath,
+        Self::Altitude,
+        Self::Beta,
+        Self::LiftToDrag,
+        Self::Bank,
+        Self::NoseRadius,
+    ];
+
+    /// Its specification.
+    pub fn spec(self) -> &'static InputSpec {
+        &INPUTS[self as usize]
+    }
+
+    /// The input with URL key `key`.
+    pub fn by_key(key: &str) -> Option<Input> {
+        Self::ALL.into_iter().find(|i| i.spec().key == key)
+    }
+}
+
+impl InputSpec {
+    /// Checks a value against the range; the error names the key and the range.
+    pub fn check(&self, v: f64) -> Result<f64, String> {
+        if v.is_finite() && v >= self.min && v <= self.max {
+            Ok(v)
+        } else {
+            Err(format!(
+                "{} = {v}: out of range: allowed [{}, {}] {}",
+                self.key, self.min, self.max, self.unit
+            ))
+        }
+    }
+}

@@ -1,0 +1,60 @@
+//! The interactive app (egui + eframe with the wgpu renderer), the same code native and in the
+//! browser: [`state`] holds the scenario and its runs, [`ui`] draws them, [`url`] turns the state
+//! into a share link and back.
+
+pub mod equations;
+pub mod inputs;
+pub mod state;
+pub mod ui;
+pub mod url;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+
+pub use state::AppState;
+pub use ui::{Platform, UiState, app_ui};
+
+use crate::render::globe::GlobeResources;
+
+/// The eframe application: state, UI state and the platform.
+pub struct EdlaApp<P: Platform> {
+    /// The scenario and its runs.
+    pub state: AppState,
+    /// Panels and messages.
+    pub ui_state: UiState,
+    /// Files and address bar.
+    pub platform: P,
+    last_time: Option<f64>,
+}
+
+impl<P: Platform> EdlaApp<P> {
+    /// Creates the app and registers the globe's GPU resources with eframe's wgpu renderer.
+    pub fn new(cc: &eframe::CreationContext<'_>, state: AppState, platform: P) -> Self {
+        crate::render::style::apply(&cc.egui_ctx);
+        if let Some(rs) = &cc.wgpu_render_state {
+            let res = GlobeResources::new(&rs.device, &rs.queue, rs.target_format, 1);
+            rs.renderer.write().callback_resources.insert(res);
+        }
+        Self {
+            state,
+            ui_state: UiState::default(),
+            platform,
+            last_time: None,
+        }
+    }
+}
+
+impl<P: Platform> eframe::App for EdlaApp<P> {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let now = ui.ctx().input(|i| i.time);
+        let dt = self.last_time.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
+        self.last_time = Some(now);
+        app_ui(
+            ui,
+            &mut self.state,
+            &mut self.ui_state,
+            &mut self.platform,
+            dt,
+        );
+    }
+}

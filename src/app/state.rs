@@ -1,0 +1,337 @@
+//! The app's state and its re-simulation: a preset's scenario file with the student's inputs
+//! laid over it, the trajectories flown from it, and the figure drawn from those. Pure logic (no
+//! window), so it is tested natively and runs unchanged in the browser.
+
+use web_time::Instant;
+
+use super::inputs::{INPUTS, Input};
+use crate::render::camera::OrbitCamera;
+use crate::render::{Figure, Theme, ThemeKind, View};
+use crate::sim::scenario::{DEFAULT_PRESET, ScenarioFile, parse_file, preset};
+use crate::sim::world::PlanetModel;
+use crate::sim::{Scenario, Trajectory};
+
+/// Relative tolerance of the quick run used while a slider moves, when a full run would not fit
+/// in a frame; the full run follows when the slider is released.
+const COARSE_RTOL: f64 = 1e-5;
+/// A full run slower than this (ms) makes dragging use the coarse run.
+const FRAME_BUDGET_MS: f64 = 8.0;
+
+/// Everything the app shows and the student changed.
+pub struct AppState {
+    /// The preset the scenario came from.
+    pub preset_id: String,
+    /// The preset's scenario file.
+    base: ScenarioFile,
+    /// The preset's validated scenario (for C_D and S when β changes).
+    base_scenario: Scenario,
+    /// Planet id.
+    pub planet: String,
+    /// Form of the equations.
+    pub model: PlanetModel,
+    /// Input values, indexed by [`Input`].
+    pub inputs: [f64; 7],
+    /// Overlay the same scenario flown with the other models.
+    pub show_models: bool,
+    /// A pinned run to compare against.
+    pub pinned: Option<(String, Trajectory)>,
+    /// The current run.
+    pub current: Trajectory,
+    /// The current scenario (validated).
+    pub scenario: Scenario,
+    /// The model variants, when shown.
+    pub variants: Vec<(String, Trajectory)>,
+    /// The current inputs' validation error, shown inline (the last good run stays drawn).
+    pub error: Option<String>,
+    /// The figure of the current run.
+    pub figure: Figure,
+    /// Cursor time (s).
+    pub time_s: f64,
+    /// Playing the timeline.
+    pub playing: bool,
+    /// Playback speed (simulated seconds per real second).
+    pub play_speed: f64,
+    /// Which parts to show.
+    pub view: View,
+    /// Light or dark.
+    pub theme: ThemeKind,
+    /// Embedded in a page: no chrome.
+    pub embed: bool,
+    /// The globe camera follows each new run until the student moves it.
+    pub camera_follows: bool,
+    /// Duration of the last re-simulation + figure build (ms).
+    pub last_update_ms: f64,
+    /// Whether the last run was the coarse one (a refinement is due).
+    pub coarse: bool,
+    /// Messages about ignored URL parameters and imports.
+    pub notices: Vec<String>,
+}
+
+impl AppState {
+    /// The state of a preset (the default preset if `id` is unknown).
+    pub fn new(id: &str) -> Self {
+        let p = preset(id)
+            .or_else(|| preset(DEFAULT_PRESET))
+            .expect("the default preset exists");
+        let base = parse_file(p.toml).expect("presets parse (tested)");
+        let sc = p.scenario();
+        let current = sc.run();
+        let theme = ThemeKind::Light;
+        let figure = Figure::new(&current, &[], None, View::All, Theme::new(theme));
+        let mut s = Self {
+            preset_id: p.id.to_string(),
+            planet: sc.world.planet.id.to_string(),
+            model: sc.world.model,
+            inputs: inputs_of(&sc),
+            base,
+            base_scenario: sc.clone(),
+            show_models: true,
+            pinned: None,
+            current,
+            scenario: sc,
+            variants: Vec::new(),
+            error: None,
+            figure,
+            time_s: 0.0,
+            playing: false,
+            play_speed: 10.0,
+            view: View::All,
+            theme,
+            embed: false,
+            camera_follows: true,
+            last_update_ms: 0.0,
+            coarse: false,
+            notices: Vec::new(),
+        };
+        s.resimulate(false);
+        s
+    }
+
+    /// Switches to another preset, keeping view, theme and overlay choices.
+    pub fn load_preset(&mut self, id: &str) {
+        let keep = (
+            self.view,
+            self.theme,
+            self.embed,
+            self.show_models,
+            self.pinned.take(),
+            std::mem::take(&mut self.notices),
+        );
+        *self = Self::new(id);
+        (
+            self.view,
+            self.theme,
+            self.embed,
+            self.show_models,
+            self.pinned,
+            self.notices,
+        ) = keep;
+        self.resimulate(false);
+    }
+
+    /// Loads a scenario file's text (an import); errors are returned for the page to show.
+    pub fn load_toml(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let file = parse_file(text).map_err(|e| format!("{name}: {e}"))?;
+        let sc = file.validate(None).map_err(|e| format!("{name}: {e}"))?;
+        self.base = file;
+        self.base_scenario = sc.clone();
+        self.preset_id = "imported".into();
+        self.planet = sc.world.planet.id.to_string();
+        self.model = sc.world.model;
+        self.inputs = inputs_of(&sc);
+        self.camera_follows = true;
+        self.resimulate(false);
+        Ok(())
+    }
+
+    /// The value of an input.
+    pub fn input(&self, i: Input) -> f64 {
+        self.inputs[i as usize]
+    }
+
+    /// Sets an input (clamped to its range).
+    pub fn set_input(&mut self, i: Input, v: f64) {
+        let s = i.spec();
+        self.inputs[i as usize] = v.clamp(s.min, s.max);
+    }
+
+    /// The preset's file with the inputs laid over it.
+    pub fn scenario_file(&self) -> ScenarioFile {
+        let mut f = self.base.clone();
+        if f.planet.as_deref().unwrap_or("earth") != self.planet {
+            // Another planet: its own default atmosphere, not the preset's.
+            f.atmosphere = None;
+        }
+        f.planet = Some(self.planet.clone());
+        f.model = Some(self.model.id().to_string());
+        let st = f.start.get_or_insert_with(Default::default);
+        st.speed_km_s = Some(self.input(Input::Speed));
+        st.flight_path_deg = Some(self.input(Input::FlightPath));
+        st.altitude_km = Some(self.input(Input::Altitude));
+        let v = f.vehicle.get_or_insert_with(Default::default);
+        let bv = &self.base_scenario.world.vehicle;
+        // β = m / (C_D S): keep the preset's hypersonic C_D and area, change the mass.
+        v.mass_kg =
+            Some(self.input(Input::Beta) * bv.drag_coefficient(20.0) * bv.reference_area_m2);
+        v.lift_to_drag = Some(self.input(Input::LiftToDrag));
+        v.bank_deg = Some(self.input(Input::Bank));
+        v.bank_schedule_time = None;
+        v.bank_schedule_speed = None;
+        v.nose_radius_m = Some(self.input(Input::NoseRadius));
+        f
+    }
+
+    /// The scenario file as TOML text (the export).
+    pub fn scenario_toml(&self) -> String {
+        toml::to_string(&self.scenario_file()).unwrap_or_default()
+    }
+
+    /// Flies the current inputs and rebuilds the figure. `dragging`: a slider is moving, so a
+    /// coarse run is used when a full one would not fit in a frame.
+    pub fn resimulate(&mut self, dragging: bool) {
+        let t0 = Instant::now();
+        match self.scenario_file().validate(None) {
+            Err(e) => {
+                self.error = Some(e.to_string());
+                return;
+            }
+            Ok(mut sc) => {
+                self.error = None;
+                let coarse = dragging && self.last_update_ms > FRAME_BUDGET_MS && !self.coarse;
+                if coarse || (dragging && self.coarse) {
+                    if let crate::sim::integrate::Method::DormandPrince { rtol, .. } =
+                        &mut sc.method
+                    {
+                        *rtol = rtol.max(COARSE_RTOL);
+                    }
+                    self.coarse = true;
+                } else {
+                    self.coarse = false;
+                }
+                self.current = sc.run();
+                self.variants = if self.show_models {
+                    PlanetModel::ALL
+                        .into_iter()
+                        .filter(|&m| m != sc.world.model)
+                        .map(|m| (m.id().to_string(), sc.with_model(m).run()))
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                self.scenario = sc;
+            }
+        }
+        self.rebuild_figure();
+        if !self.coarse {
+            self.last_update_ms = t0.elapsed().as_secs_f64() * 1e3;
+        }
+    }
+
+    /// Rebuilds the figure from the runs (after a change of runs, overlays or theme).
+    pub fn rebuild_figure(&mut self) {
+        let mut overlays: Vec<(String, &Trajectory)> =
+            self.variants.iter().map(|(l, t)| (l.clone(), t)).collect();
+        if let Some((l, t)) = &self.pinned {
+            overlays.push((format!("pinned: {l}"), t));
+        }
+        let end = self.current.summary.final_sample.t_s;
+        self.time_s = self.time_s.clamp(0.0, end);
+        let camera = self.figure.camera;
+        self.figure = Figure::new(
+            &self.current,
+            &overlays,
+            Some(self.time_s),
+            self.view,
+            Theme::new(self.theme),
+        );
+        if !self.camera_follows {
+            self.figure.camera = camera;
+        }
+    }
+
+    /// Moves the time cursor (clamped to the run) and updates the figure's markers.
+    pub fn set_time(&mut self, t_s: f64) {
+        let end = self.current.summary.final_sample.t_s;
+        let t = if t_s.is_finite() {
+            t_s.clamp(0.0, end)
+        } else {
+            0.0
+        };
+        if t != self.time_s {
+            self.time_s = t;
+            self.figure.set_time(&self.current, t);
+        }
+    }
+
+    /// Advances playback by `dt_s` real seconds; stops at the end.
+    pub fn advance(&mut self, dt_s: f64) {
+        if !self.playing {
+            return;
+        }
+        let end = self.current.summary.final_sample.t_s;
+        let t = self.time_s + dt_s * self.play_speed;
+        if t >= end {
+            self.playing = false;
+        }
+        self.set_time(t.min(end));
+    }
+
+    /// Pins the current run for comparison.
+    pub fn pin(&mut self) {
+        let label = format!(
+            "{} V={:.2} km/s γ={:.1}°",
+            self.scenario.name,
+            self.input(Input::Speed),
+            self.input(Input::FlightPath)
+        );
+        self.pinned = Some((label, self.current.clone()));
+        self.rebuild_figure();
+    }
+
+    /// Forgets the pinned run.
+    pub fn unpin(&mut self) {
+        self.pinned = None;
+        self.rebuild_figure();
+    }
+
+    /// The camera (the figure's).
+    pub fn camera_mut(&mut self) -> &mut OrbitCamera {
+        self.camera_follows = false;
+        &mut self.figure.camera
+    }
+
+    /// The preset's planet id.
+    pub fn preset_planet(&self) -> &str {
+        self.base_scenario.world.planet.id
+    }
+
+    /// The preset's model.
+    pub fn preset_model(&self) -> PlanetModel {
+        self.base_scenario.world.model
+    }
+
+    /// The inputs of the preset, to compare with (the URL only carries what differs).
+    pub fn preset_inputs(&self) -> [f64; 7] {
+        inputs_of(&self.base_scenario)
+    }
+}
+
+/// The input values of a validated scenario (SI → edge units here).
+fn inputs_of(sc: &Scenario) -> [f64; 7] {
+    use crate::sim::units::{m_to_km, rad_to_deg};
+    let v = &sc.world.vehicle;
+    let bank = v.bank_rad(0.0, sc.start.speed_m_s);
+    let mut out = [
+        m_to_km(sc.start.speed_m_s),
+        rad_to_deg(sc.start.flight_path_rad),
+        m_to_km(sc.start.r_m - sc.world.planet.radius_m),
+        v.mass_kg / (v.drag_coefficient(20.0) * v.reference_area_m2),
+        v.lift_to_drag,
+        rad_to_deg(bank),
+        v.nose_radius_m,
+    ];
+    for (x, s) in out.iter_mut().zip(INPUTS.iter()) {
+        *x = x.clamp(s.min, s.max);
+    }
+    out
+}

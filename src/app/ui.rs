@@ -1,0 +1,559 @@
+//! The app's user interface: scenario panel, globe, plots with a linked cursor, timeline,
+//! summary strip, equations panel, export and import. The same code runs native and in the
+//! browser; platform services (files, the address bar) come through [`Platform`].
+
+use egui::{Color32, Pos2, Rect, RichText, Sense, Vec2};
+
+use super::equations::equations_ui;
+use super::inputs::Input;
+use super::state::AppState;
+use super::url::query_of;
+use crate::render::plots::{PlotKind, show_plot};
+use crate::render::{Theme, ThemeKind, View};
+use crate::sim::planet::PLANETS;
+use crate::sim::scenario::PRESETS;
+use crate::sim::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
+use crate::sim::world::PlanetModel;
+
+/// What the app needs from its platform (native window, browser page, or a test harness).
+pub trait Platform {
+    /// Offers a file to the user (native: written to the working folder; web: a download).
+    /// Returns a sentence saying where it went.
+    fn save(&mut self, name: &str, bytes: &[u8], mime: &str) -> String;
+    /// Renders the current figure as PNG bytes (the offscreen path), if the platform can.
+    fn render_png(&mut self, state: &AppState) -> Result<Vec<u8>, String>;
+    /// Shows `query` in the address bar (web) so the page is a share link.
+    fn set_query(&mut self, _query: &str) {}
+    /// Opens a file picker for a scenario file (web); the file arrives later through
+    /// [`Platform::take_import`].
+    fn pick_toml(&mut self) {}
+    /// A picked or dropped file's name and text, once it has arrived.
+    fn take_import(&mut self) -> Option<(String, String)> {
+        None
+    }
+    /// A file dropped on the page (web: read asynchronously, then handed back by
+    /// [`Platform::take_import`]).
+    #[cfg(target_arch = "wasm32")]
+    fn accept_dropped(&mut self, _name: String, _file: egui::DroppedFileHandle) {}
+}
+
+/// Transient UI state (not part of the shareable scenario).
+#[derive(Default)]
+pub struct UiState {
+    /// The scenario panel is open.
+    pub panel_open: Option<bool>,
+    /// The equations panel is open.
+    pub equations_open: bool,
+    /// The last status message (export results and errors).
+    pub status: String,
+    /// The query last written to the address bar.
+    last_query: String,
+}
+
+/// Draws the whole app into `ui`; `dt_s` is the real time since the last frame.
+pub fn app_ui(
+    ui: &mut egui::Ui,
+    st: &mut AppState,
+    us: &mut UiState,
+    platform: &mut dyn Platform,
+    dt_s: f64,
+) {
+    let theme = Theme::new(st.theme);
+    ui.ctx().set_visuals(theme.visuals());
+    st.advance(dt_s);
+    if st.playing {
+        ui.ctx().request_repaint();
+    }
+    handle_imports(ui, st, us, platform);
+    let width = ui.available_width();
+    let narrow = width < 760.0;
+    let panel_open = *us.panel_open.get_or_insert(!(narrow || st.embed));
+
+    if !st.embed {
+        egui::Panel::top("top_bar").show(ui, |ui| top_bar(ui, st, us, platform));
+    }
+    egui::Panel::bottom("timeline").show(ui, |ui| {
+        summary_strip(ui, st);
+        timeline(ui, st);
+    });
+    if panel_open {
+        egui::Panel::left("scenario_panel")
+            .resizable(false)
+            .exact_size(if narrow { width.min(300.0) } else { 290.0 })
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| scenario_panel(ui, st, us));
+            });
+    }
+    if us.equations_open && !narrow {
+        egui::Panel::right("equations_panel")
+            .exact_size(360.0)
+            .show(ui, |ui| equations_ui(ui, st.model));
+    }
+    egui::CentralPanel::default().show(ui, |ui| {
+        if st.embed || narrow {
+            let label = if panel_open {
+                "hide controls"
+            } else {
+                "show controls"
+            };
+            if ui
+                .small_button(label)
+                .on_hover_text("Show or hide the scenario panel")
+                .clicked()
+            {
+                us.panel_open = Some(!panel_open);
+            }
+        }
+        central(ui, st, narrow);
+    });
+
+    let q = query_of(st);
+    if q != us.last_query {
+        platform.set_query(&q);
+        us.last_query = q;
+    }
+}
+
+fn handle_imports(
+    ui: &mut egui::Ui,
+    st: &mut AppState,
+    us: &mut UiState,
+    platform: &mut dyn Platform,
+) {
+    let dropped = ui.ctx().input(|i| i.raw.dropped_files.clone());
+    for f in dropped {
+        let name = f.path().display().to_string();
+        #[cfg(not(target_arch = "wasm32"))]
+        match f
+            .bytes()
+            .and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8 text".to_string()))
+        {
+            Ok(text) => us.status = import(st, &name, &text),
+            Err(e) => us.status = format!("{name}: {e}"),
+        }
+        #[cfg(target_arch = "wasm32")]
+        platform.accept_dropped(name, f);
+    }
+    while let Some((name, text)) = platform.take_import() {
+        us.status = import(st, &name, &text);
+    }
+}
+
+fn import(st: &mut AppState, name: &str, text: &str) -> String {
+    match st.load_toml(name, text) {
+        Ok(()) => format!("imported {name}"),
+        Err(e) => e,
+    }
+}
+
+fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mut dyn Platform) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("EDLA").strong().size(18.0))
+            .on_hover_text("Entry, Descent, Landing and Ascent: a teaching simulator");
+        ui.separator();
+        let mut view = st.view;
+        ui.label("View");
+        for (v, name, tip) in [
+            (View::All, "all", "Globe and plots"),
+            (View::Globe, "globe", "The globe alone"),
+            (View::Plots, "plots", "The plots alone"),
+        ] {
+            ui.selectable_value(&mut view, v, name).on_hover_text(tip);
+        }
+        if view != st.view {
+            st.view = view;
+            st.figure.view = view;
+        }
+        ui.separator();
+        let dark = st.theme == ThemeKind::Dark;
+        if ui
+            .button(if dark { "light theme" } else { "dark theme" })
+            .on_hover_text("Switch the colour theme (light is the figure theme for lecture notes)")
+            .clicked()
+        {
+            st.theme = if dark {
+                ThemeKind::Light
+            } else {
+                ThemeKind::Dark
+            };
+            st.rebuild_figure();
+        }
+        ui.toggle_value(&mut us.equations_open, "equations")
+            .on_hover_text("Show the equations of motion of the selected model");
+        ui.separator();
+        if ui
+            .button("PNG")
+            .on_hover_text("Export the current figure as a PNG image (1600×900)")
+            .clicked()
+        {
+            us.status = match platform.render_png(st) {
+                Ok(png) => platform.save(&format!("edla-{}.png", st.preset_id), &png, "image/png"),
+                Err(e) => format!("PNG export failed: {e}"),
+            };
+        }
+        if ui
+            .button("CSV")
+            .on_hover_text("Export the trajectory samples as CSV (units in the column names)")
+            .clicked()
+        {
+            us.status = platform.save(
+                &format!("edla-{}.csv", st.preset_id),
+                st.current.to_csv().as_bytes(),
+                "text/csv",
+            );
+        }
+        if ui
+            .button("TOML")
+            .on_hover_text("Export the scenario (with your changes) as a scenario file")
+            .clicked()
+        {
+            us.status = platform.save(
+                &format!("edla-{}.toml", st.preset_id),
+                st.scenario_toml().as_bytes(),
+                "application/toml",
+            );
+        }
+        if ui
+            .button("Import…")
+            .on_hover_text("Load a scenario file (TOML); you can also drop one on the window")
+            .clicked()
+        {
+            platform.pick_toml();
+        }
+        if !us.status.is_empty() {
+            ui.separator();
+            ui.label(RichText::new(&us.status).small());
+        }
+    });
+}
+
+fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
+    ui.heading("Scenario");
+    let mut preset_id = st.preset_id.clone();
+    egui::ComboBox::from_label("Preset")
+        .selected_text(&preset_id)
+        .show_ui(ui, |ui| {
+            for p in PRESETS {
+                ui.selectable_value(&mut preset_id, p.id.to_string(), p.id);
+            }
+        })
+        .response
+        .on_hover_text("A built-in scenario: FIRE II, Apollo, Stardust, Shuttle, Mars Pathfinder, the Allen–Eggers world");
+    if preset_id != st.preset_id {
+        st.load_preset(&preset_id);
+    }
+    let mut changed = false;
+    let mut planet = st.planet.clone();
+    egui::ComboBox::from_label("Planet")
+        .selected_text(&planet)
+        .show_ui(ui, |ui| {
+            for p in PLANETS {
+                ui.selectable_value(&mut planet, p.id.to_string(), p.name);
+            }
+        })
+        .response
+        .on_hover_text("The planet: radius, gravity μ, rotation ω and its default atmosphere");
+    if planet != st.planet {
+        st.planet = planet;
+        changed = true;
+    }
+    ui.horizontal(|ui| {
+        ui.label("Model").on_hover_text(
+            "The form of the equations: the full system or the lecture notes' particular cases",
+        );
+        for (m, tip) in [
+            (
+                PlanetModel::Rotating,
+                "Spherical planet rotating at ω (Coriolis and centrifugal terms)",
+            ),
+            (PlanetModel::NonRotating, "Spherical planet with ω = 0"),
+            (PlanetModel::Flat, "Flat, non-rotating planet: no V²/r"),
+        ] {
+            if ui
+                .radio_value(&mut st.model, m, m.id())
+                .on_hover_text(tip)
+                .changed()
+            {
+                changed = true;
+            }
+        }
+    });
+    ui.add_space(6.0);
+    let mut dragging = false;
+    for i in Input::ALL {
+        let s = i.spec();
+        let mut v = st.input(i);
+        let r = ui.add(
+            egui::Slider::new(&mut v, s.min..=s.max)
+                .logarithmic(s.logarithmic)
+                .text(format!(
+                    "{} ({})",
+                    s.label,
+                    if s.unit.is_empty() { "–" } else { s.unit }
+                ))
+                .max_decimals(3),
+        );
+        let r = r.on_hover_text(s.help);
+        if r.changed() {
+            st.set_input(i, v);
+            changed = true;
+            dragging |= r.dragged();
+        }
+        if r.drag_stopped() && st.coarse {
+            changed = true;
+        }
+    }
+    let bv = &st.scenario.world.vehicle;
+    ui.label(
+        RichText::new(format!(
+            "mass {:.1} kg · C_D {:.3} · S {:.3} m²",
+            bv.mass_kg,
+            bv.drag_coefficient(20.0),
+            bv.reference_area_m2
+        ))
+        .small(),
+    )
+    .on_hover_text(
+        "β = m / (C_D S): the mass follows the ballistic coefficient, C_D and S stay the preset's",
+    );
+    if let Some(e) = &st.error {
+        ui.colored_label(Color32::from_rgb(200, 30, 30), format!("error: {e}"));
+    }
+    ui.add_space(6.0);
+    ui.label(RichText::new("Compare").strong());
+    if ui
+        .checkbox(&mut st.show_models, "other models (dashed)")
+        .on_hover_text("Overlay the same scenario flown with the other forms of the equations")
+        .changed()
+    {
+        changed = true;
+    }
+    ui.horizontal(|ui| {
+        if ui
+            .button("pin this run")
+            .on_hover_text("Keep the current run on the plots to compare with the next ones")
+            .clicked()
+        {
+            st.pin();
+        }
+        if st.pinned.is_some() && ui.button("unpin").clicked() {
+            st.unpin();
+        }
+    });
+    if changed {
+        st.resimulate(dragging);
+    }
+    for n in &st.notices {
+        ui.colored_label(Color32::from_rgb(190, 120, 0), n);
+    }
+    ui.add_space(6.0);
+    ui.label(
+        RichText::new(format!(
+            "re-simulation + figure: {:.2} ms{}",
+            st.last_update_ms,
+            if st.coarse {
+                " (coarse while dragging)"
+            } else {
+                ""
+            }
+        ))
+        .small(),
+    );
+}
+
+fn summary_strip(ui: &mut egui::Ui, st: &AppState) {
+    let s = &st.current.summary;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new(format!("peak {:.1} g", s.peak_deceleration.value)).strong())
+            .on_hover_text(format!("Peak sensed deceleration |D + L| / g0 at {:.1} km, {:.2} km/s. Allen–Eggers: a_max = V_E² sin|γ| / (2 e H)", m_to_km(s.peak_deceleration.alt_m), m_to_km(s.peak_deceleration.speed_m_s)));
+        ui.separator();
+        ui.label(RichText::new(format!("peak {:.0} W/cm²", w_m2_to_w_cm2(s.peak_heat_flux.value))).strong())
+            .on_hover_text(format!("Peak stagnation-point convective heat flux (Sutton–Graves q = k √(ρ/R_n) V³) at {:.1} km", m_to_km(s.peak_heat_flux.alt_m)));
+        ui.separator();
+        ui.label(RichText::new(format!("heat load {:.0} J/cm²", j_m2_to_j_cm2(s.heat_load_j_m2))).strong()).on_hover_text("Integrated stagnation-point heat load Q = ∫ q dt");
+        ui.separator();
+        ui.label(RichText::new(format!("peak dyn. pressure {:.1} kPa", s.peak_dynamic_pressure.value / 1e3)).strong()).on_hover_text("Peak dynamic pressure ½ρV²");
+        ui.separator();
+        ui.label(format!("stop: {}", st.current.stop_reason.describe())).on_hover_text("Why the run ended");
+    });
+}
+
+fn timeline(ui: &mut egui::Ui, st: &mut AppState) {
+    let end = st.current.summary.final_sample.t_s;
+    ui.horizontal(|ui| {
+        let label = if st.playing { "pause" } else { "play" };
+        if ui
+            .button(label)
+            .on_hover_text("Play the flight in time (the vehicle marker moves on the globe)")
+            .clicked()
+        {
+            if !st.playing && st.time_s >= end {
+                st.set_time(0.0);
+            }
+            st.playing = !st.playing;
+        }
+        egui::ComboBox::from_id_salt("speed")
+            .selected_text(format!("×{}", st.play_speed))
+            .width(60.0)
+            .show_ui(ui, |ui| {
+                for v in [1.0, 5.0, 10.0, 30.0, 100.0] {
+                    ui.selectable_value(&mut st.play_speed, v, format!("×{v}"));
+                }
+            })
+            .response
+            .on_hover_text("Playback speed: simulated seconds per second");
+        let mut t = st.time_s;
+        ui.spacing_mut().slider_width = (ui.available_width() - 140.0).max(80.0);
+        if ui
+            .add(
+                egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
+                    .text("time (s)")
+                    .max_decimals(1),
+            )
+            .on_hover_text("Scrub through the flight")
+            .changed()
+        {
+            st.set_time(t);
+        }
+    });
+}
+
+fn central(ui: &mut egui::Ui, st: &mut AppState, narrow: bool) {
+    let full = ui.available_rect_before_wrap();
+    let hovered_t = match st.view {
+        View::Globe => {
+            globe(ui, st, full);
+            None
+        }
+        View::Plots => plots(ui, st, full, narrow),
+        View::All if narrow => {
+            let split = full.top() + full.height() * 0.42;
+            globe(
+                ui,
+                st,
+                Rect::from_min_max(full.min, Pos2::new(full.max.x, split - 4.0)),
+            );
+            plots(
+                ui,
+                st,
+                Rect::from_min_max(Pos2::new(full.min.x, split + 4.0), full.max),
+                narrow,
+            )
+        }
+        View::All => {
+            let split = full.left() + full.width() * 0.46;
+            globe(
+                ui,
+                st,
+                Rect::from_min_max(full.min, Pos2::new(split - 4.0, full.max.y)),
+            );
+            plots(
+                ui,
+                st,
+                Rect::from_min_max(Pos2::new(split + 4.0, full.min.y), full.max),
+                narrow,
+            )
+        }
+    };
+    if let Some(t) = hovered_t {
+        st.playing = false;
+        st.set_time(t);
+    }
+}
+
+/// The interactive globe: drag to rotate, scroll to zoom, double-click to reset.
+fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
+    let r = ui
+        .interact(
+            rect,
+            ui.make_persistent_id("globe"),
+            Sense::click_and_drag(),
+        )
+        .on_hover_text("Drag to rotate, scroll to zoom, double-click to reset the view");
+    if r.double_clicked() {
+        st.camera_follows = true;
+        st.rebuild_figure();
+    } else if r.dragged() {
+        let d = r.drag_delta();
+        let cam = st.camera_mut();
+        let k = 0.005 * cam.distance.min(2.0);
+        cam.yaw_rad -= d.x * k;
+        cam.pitch_rad = (cam.pitch_rad + d.y * k).clamp(-1.5, 1.5);
+    }
+    if r.hovered() {
+        let scroll = ui
+            .ctx()
+            .input(|i| i.smooth_scroll_delta.y + (i.zoom_delta() - 1.0) * 200.0);
+        if scroll != 0.0 {
+            let cam = st.camera_mut();
+            cam.distance = (cam.distance * (-scroll * 0.002).exp()).clamp(0.2, 8.0);
+        }
+    }
+    let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+    st.figure.globe_ui(&mut child, rect);
+}
+
+/// The four plots; returns the time under the pointer when one is hovered.
+fn plots(ui: &mut egui::Ui, st: &AppState, rect: Rect, narrow: bool) -> Option<f64> {
+    let gap = 8.0;
+    let cols = if narrow && rect.width() < 520.0 { 1 } else { 2 };
+    let rows = 4 / cols;
+    let cell = Vec2::new(
+        (rect.width() - gap * (cols - 1) as f32) / cols as f32,
+        (rect.height() - gap * (rows - 1) as f32) / rows as f32,
+    );
+    let theme = st.figure.theme;
+    let mut hovered = None;
+    for (i, spec) in st.figure.plots.iter().enumerate() {
+        let (row, col) = (i / cols, i % cols);
+        let min = rect.min + Vec2::new(col as f32 * (cell.x + gap), row as f32 * (cell.y + gap));
+        let mut child =
+            ui.new_child(egui::UiBuilder::new().max_rect(Rect::from_min_size(min, cell)));
+        let resp = show_plot(&mut child, ("app_plot", i), spec, &theme, cell, true);
+        if let Some(pos) = resp.response.hover_pos() {
+            let x = resp.transform.value_from_position(pos).x;
+            hovered = Some(match spec.kind {
+                PlotKind::AltitudeSpeed => time_at_speed(st, x * 1000.0),
+                _ => x,
+            });
+        }
+    }
+    if let Some(t) = hovered
+        && let Some(s) = st
+            .current
+            .sample_at(t.clamp(0.0, st.current.summary.final_sample.t_s))
+    {
+        let text = format!(
+            "t = {:.1} s · h = {:.1} km · V = {:.3} km/s · {:.2} g · q = {:.1} W/cm² · Q = {:.0} J/cm²",
+            s.t_s,
+            m_to_km(s.alt_m),
+            m_to_km(s.speed_m_s),
+            s.deceleration_g,
+            w_m2_to_w_cm2(s.heat_flux_w_m2),
+            j_m2_to_j_cm2(s.heat_load_j_m2)
+        );
+        let p = ui.painter();
+        let galley = p.layout_no_wrap(text, egui::FontId::proportional(13.0), theme.text);
+        let r = Rect::from_min_size(
+            rect.left_bottom() + Vec2::new(4.0, -galley.size().y - 4.0),
+            galley.size(),
+        );
+        p.rect_filled(r.expand(3.0), 3.0, theme.label_bg);
+        p.galley(r.min, galley, theme.text);
+    }
+    hovered
+}
+
+/// The time at which the current run's speed is closest to `speed_m_s` (speed falls
+/// monotonically through most of an entry).
+fn time_at_speed(st: &AppState, speed_m_s: f64) -> f64 {
+    st.current
+        .samples
+        .iter()
+        .min_by(|a, b| {
+            (a.speed_m_s - speed_m_s)
+                .abs()
+                .total_cmp(&(b.speed_m_s - speed_m_s).abs())
+        })
+        .map_or(0.0, |s| s.t_s)
+}

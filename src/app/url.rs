@@ -1,0 +1,181 @@
+//! The query string as the app's state: `?preset=ID&speed_km_s=…&flight_path_deg=…&view=…
+//! &embed=1&theme=light`. Parsing reports every invalid or unknown parameter and ignores it;
+//! the app writes the state back so the address is a share link.
+
+use super::inputs::{INPUTS, Input};
+use super::state::AppState;
+use crate::render::{ThemeKind, View};
+use crate::sim::planet::PLANETS;
+use crate::sim::scenario::{PRESETS, preset};
+use crate::sim::world::PlanetModel;
+
+/// Keys other than the inputs.
+const OTHER_KEYS: [&str; 8] = [
+    "preset", "planet", "model", "view", "theme", "embed", "models", "t",
+];
+
+/// Splits `a=1&b=2` (a leading `?` is allowed) into decoded pairs.
+pub fn pairs(query: &str) -> Vec<(String, String)> {
+    query
+        .trim_start_matches('?')
+        .split('&')
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            let (k, v) = p.split_once('=').unwrap_or((p, ""));
+            (decode(k), decode(v))
+        })
+        .collect()
+}
+
+fn decode(s: &str) -> String {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < b.len() => {
+                match u8::from_str_radix(std::str::from_utf8(&b[i + 1..i + 3]).unwrap_or("zz"), 16)
+                {
+                    Ok(v) => {
+                        out.push(v);
+                        i += 2;
+                    }
+                    Err(_) => out.push(b'%'),
+                }
+            }
+            c => out.push(c),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The state a query string describes, with a message for every parameter it ignored.
+pub fn state_from_query(query: &str) -> AppState {
+    let kv = pairs(query);
+    let mut notices = Vec::new();
+    let preset_id = kv
+        .iter()
+        .find(|(k, _)| k == "preset")
+        .map(|(_, v)| v.clone());
+    let mut s = match preset_id.as_deref() {
+        Some(id) if preset(id).is_some() => AppState::new(id),
+        Some(id) => {
+            notices.push(format!(
+                "preset={id:?}: unknown preset (allowed: {}); showing the default",
+                PRESETS.map(|p| p.id).join(", ")
+            ));
+            AppState::new("")
+        }
+        None => AppState::new(""),
+    };
+    let mut time = None;
+    for (k, v) in &kv {
+        let bad = |what: &str| format!("{k}={v:?}: {what}; ignored");
+        match k.as_str() {
+            "preset" => {}
+            "planet" => match PLANETS.iter().find(|p| p.id == v) {
+                Some(p) => s.planet = p.id.to_string(),
+                None => notices.push(bad(&format!(
+                    "allowed: {}",
+                    PLANETS.map(|p| p.id).join(", ")
+                ))),
+            },
+            "model" => match PlanetModel::ALL.into_iter().find(|m| m.id() == v) {
+                Some(m) => s.model = m,
+                None => notices.push(bad("allowed: rotating, non-rotating, flat")),
+            },
+            "view" => match View::parse(v) {
+                Some(view) => s.view = view,
+                None => notices.push(bad("allowed: globe, plots, all")),
+            },
+            "theme" => match v.as_str() {
+                "light" => s.theme = ThemeKind::Light,
+                "dark" => s.theme = ThemeKind::Dark,
+                _ => notices.push(bad("allowed: light, dark")),
+            },
+            "embed" | "models" => match v.as_str() {
+                "1" | "true" => set_flag(&mut s, k, true),
+                "0" | "false" => set_flag(&mut s, k, false),
+                _ => notices.push(bad("allowed: 0, 1")),
+            },
+            "t" => match v.parse::<f64>() {
+                Ok(t) if t.is_finite() && t >= 0.0 => time = Some(t),
+                _ => notices.push(bad("allowed: a time in seconds ≥ 0")),
+            },
+            key => match Input::by_key(key) {
+                Some(i) => match v
+                    .parse::<f64>()
+                    .map_err(|_| "not a number".to_string())
+                    .and_then(|x| i.spec().check(x))
+                {
+                    Ok(x) => s.set_input(i, x),
+                    Err(e) => notices.push(format!("{e}; ignored")),
+                },
+                None => notices.push(format!(
+                    "{key}: unknown parameter (allowed: {}, {}); ignored",
+                    OTHER_KEYS.join(", "),
+                    INPUTS.map(|i| i.key).join(", ")
+                )),
+            },
+        }
+    }
+    s.resimulate(false);
+    if let Some(e) = &s.error {
+        notices.push(format!("these parameters make an invalid scenario: {e}"));
+    }
+    if let Some(t) = time {
+        s.set_time(t);
+    }
+    s.notices = notices;
+    s
+}
+
+fn set_flag(s: &mut AppState, key: &str, on: bool) {
+    if key == "embed" {
+        s.embed = on;
+    } else {
+        s.show_models = on;
+    }
+}
+
+/// The query string of a state: the preset and whatever differs from it.
+pub fn query_of(s: &AppState) -> String {
+    let mut parts = vec![format!("preset={}", s.preset_id)];
+    let base = s.preset_inputs();
+    for i in Input::ALL {
+        let v = s.input(i);
+        if (v - base[i as usize]).abs() > 1e-9 * v.abs().max(1.0) {
+            parts.push(format!("{}={}", i.spec().key, trim(v)));
+        }
+    }
+    if s.planet != s.preset_planet() {
+        parts.push(format!("planet={}", s.planet));
+    }
+    if s.model != s.preset_model() {
+        parts.push(format!("model={}", s.model.id()));
+    }
+    match s.view {
+        View::All => {}
+        View::Globe => parts.push("view=globe".into()),
+        View::Plots => parts.push("view=plots".into()),
+    }
+    if s.theme == ThemeKind::Dark {
+        parts.push("theme=dark".into());
+    }
+    if s.embed {
+        parts.push("embed=1".into());
+    }
+    if !s.show_models {
+        parts.push("models=0".into());
+    }
+    format!("?{}", parts.join("&"))
+}
+
+/// A number with at most 6 significant decimals and no trailing zeros.
+fn trim(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}

@@ -1,0 +1,207 @@
+//! The app's UI driven through its accessibility labels (egui_kittest, no window): choosing a
+//! preset and moving a slider change the summary; an invalid combination shows the error inline.
+
+#![cfg(feature = "app")]
+
+use edla::app::inputs::Input;
+use edla::app::{AppState, Platform, UiState, app_ui};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+#[derive(Default)]
+struct TestPlatform {
+    saved: Vec<(String, Vec<u8>)>,
+    query: String,
+}
+
+impl Platform for TestPlatform {
+    fn save(&mut self, name: &str, bytes: &[u8], _mime: &str) -> String {
+        self.saved.push((name.to_string(), bytes.to_vec()));
+        format!("saved {name}")
+    }
+    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
+        Err("no renderer in the UI tests (tests/render.rs covers it)".into())
+    }
+    fn set_query(&mut self, q: &str) {
+        self.query = q.to_string();
+    }
+}
+
+struct S {
+    st: AppState,
+    us: UiState,
+    p: TestPlatform,
+}
+
+fn harness(preset: &str, size: [f32; 2]) -> Harness<'static, S> {
+    let s = S {
+        st: AppState::new(preset),
+        us: UiState::default(),
+        p: TestPlatform::default(),
+    };
+    let mut h = Harness::builder().with_size(size).build_ui_state(
+        |ui, s: &mut S| app_ui(ui, &mut s.st, &mut s.us, &mut s.p, 0.0),
+        s,
+    );
+    h.run();
+    h
+}
+
+#[test]
+fn choosing_a_preset_changes_the_run_and_the_summary() {
+    let mut h = harness("fire-ii", [1280.0, 800.0]);
+    assert!(
+        h.query_by_label_contains("peak 77.4 g").is_some(),
+        "FIRE II's summary"
+    );
+    h.get_by_label("Preset").click();
+    h.run();
+    h.get_by_label("stardust").click();
+    h.run();
+    assert_eq!(h.state().st.preset_id, "stardust");
+    let g = h.state().st.current.summary.peak_deceleration.value;
+    assert!((g - 77.4).abs() > 1.0);
+    assert!(
+        h.query_by_label_contains(&format!("peak {g:.1} g"))
+            .is_some(),
+        "the summary strip shows the new peak"
+    );
+    assert!(
+        h.state().p.query.contains("preset=stardust"),
+        "the share link follows: {}",
+        h.state().p.query
+    );
+}
+
+#[test]
+fn moving_a_slider_with_the_keyboard_re_simulates() {
+    let mut h = harness("fire-ii", [1280.0, 800.0]);
+    let before_g = h.state().st.current.summary.peak_deceleration.value;
+    let before_gamma = h.state().st.input(Input::FlightPath);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Flight-path angle (°)")
+        .focus();
+    h.run();
+    for _ in 0..20 {
+        h.key_press(egui::Key::ArrowRight);
+        h.run();
+    }
+    let gamma = h.state().st.input(Input::FlightPath);
+    assert!(
+        gamma > before_gamma,
+        "the arrow keys moved the slider: {before_gamma} → {gamma}"
+    );
+    let g = h.state().st.current.summary.peak_deceleration.value;
+    // Shallower entry: lower peak deceleration (Allen–Eggers: ∝ sin|γ|).
+    assert!(g < before_g, "peak g {before_g} → {g}");
+    assert!(
+        h.query_by_label_contains(&format!("peak {g:.1} g"))
+            .is_some()
+    );
+    assert!(
+        h.state().p.query.contains("flight_path_deg="),
+        "{}",
+        h.state().p.query
+    );
+}
+
+#[test]
+fn an_invalid_combination_shows_the_error_inline_and_keeps_the_last_run() {
+    let mut h = harness("shuttle-glide", [1280.0, 800.0]);
+    let last = h.state().st.current.summary.final_sample.t_s;
+    // Entry at 20 km, below the preset's 25 km stop altitude: invalid.
+    h.state_mut().st.set_input(Input::Altitude, 20.0);
+    h.state_mut().st.resimulate(false);
+    h.run();
+    let err = h.state().st.error.clone().expect("an error");
+    assert!(err.contains("stop.altitude_km"), "{err}");
+    assert!(
+        h.query_by_label_contains("error: stop.altitude_km")
+            .is_some(),
+        "shown in the panel"
+    );
+    assert_eq!(
+        h.state().st.current.summary.final_sample.t_s,
+        last,
+        "the last good run stays"
+    );
+}
+
+#[test]
+fn exports_write_csv_and_a_toml_that_loads_back() {
+    let mut h = harness("apollo-skip", [1280.0, 800.0]);
+    h.get_by_label("CSV").click();
+    h.run();
+    h.get_by_label("TOML").click();
+    h.run();
+    let saved = &h.state().p.saved;
+    assert!(
+        saved
+            .iter()
+            .any(|(n, b)| n.ends_with(".csv") && b.starts_with(b"time_s,altitude_km"))
+    );
+    let toml = saved
+        .iter()
+        .find(|(n, _)| n.ends_with(".toml"))
+        .map(|(_, b)| String::from_utf8(b.clone()).unwrap())
+        .unwrap();
+    let sc = edla::sim::Scenario::from_toml(&toml, None).unwrap();
+    assert_eq!(sc.world.planet.id, "earth");
+    let mut st = AppState::new("fire-ii");
+    st.load_toml("exported.toml", &toml).unwrap();
+    let again = st.current.summary.peak_heat_flux.value;
+    let orig = h.state().st.current.summary.peak_heat_flux.value;
+    assert!((again - orig).abs() <= 1e-9 * orig, "{again} vs {orig}");
+}
+
+#[test]
+fn narrow_embed_collapses_the_panel() {
+    let mut s = AppState::new("fire-ii");
+    s.embed = true;
+    let s = S {
+        st: s,
+        us: UiState::default(),
+        p: TestPlatform::default(),
+    };
+    let mut h = Harness::builder().with_size([480.0, 600.0]).build_ui_state(
+        |ui, s: &mut S| app_ui(ui, &mut s.st, &mut s.us, &mut s.p, 0.0),
+        s,
+    );
+    h.run();
+    assert!(
+        h.query_by_label("Preset").is_none(),
+        "controls hidden in a narrow embed"
+    );
+    h.get_by_label("show controls").click();
+    h.run();
+    assert!(h.query_by_label("Preset").is_some(), "and shown on request");
+}
+
+/// Every text the app can show (tooltips, equations, labels) has glyphs in the bundled fonts:
+/// kittest panics on a missing glyph instead of drawing tofu, so laying them all out checks it.
+#[test]
+fn every_text_the_app_shows_has_glyphs() {
+    let mut texts: Vec<String> = edla::app::inputs::INPUTS
+        .iter()
+        .flat_map(|s| [s.help.to_string(), s.label.to_string(), s.unit.to_string()])
+        .collect();
+    texts.extend(edla::sim::PRESETS.iter().map(|p| p.scenario().description));
+    for k in edla::render::plots::PlotKind::ALL {
+        let (x, y) = k.axis_labels();
+        texts.extend([k.title().to_string(), x.to_string(), y.to_string()]);
+    }
+    let mut h = Harness::new_ui(move |ui| {
+        for t in &texts {
+            ui.label(t);
+        }
+        for m in edla::sim::world::PlanetModel::ALL {
+            edla::app::equations::equations_ui(ui, m);
+        }
+    });
+    h.run();
+    // With the app itself, in both themes, every panel open.
+    let mut h2 = harness("fire-ii", [1400.0, 900.0]);
+    h2.state_mut().us.equations_open = true;
+    h2.state_mut().st.theme = edla::render::ThemeKind::Dark;
+    h2.run();
+    assert!(h2.query_by_label_contains("Equations of motion").is_some());
+}

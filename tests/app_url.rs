@@ -1,0 +1,92 @@
+//! The page address as the app's state: parameters set the scenario, invalid ones are reported
+//! and ignored (never a panic), and the state written back reads back the same.
+
+#![cfg(feature = "app")]
+
+use edla::app::inputs::Input;
+use edla::app::url::{query_of, state_from_query};
+use edla::render::{ThemeKind, View};
+
+#[test]
+fn parameters_set_the_scenario_and_view() {
+    let s = state_from_query(
+        "?preset=stardust&speed_km_s=12.0&flight_path_deg=-12.5&view=plots&embed=1&theme=dark&model=flat",
+    );
+    assert!(s.notices.is_empty(), "{:?}", s.notices);
+    assert_eq!(s.preset_id, "stardust");
+    assert_eq!(s.input(Input::Speed), 12.0);
+    assert_eq!(s.input(Input::FlightPath), -12.5);
+    assert_eq!(
+        (s.view, s.theme, s.embed),
+        (View::Plots, ThemeKind::Dark, true)
+    );
+    assert_eq!(s.scenario.world.model.id(), "flat");
+    assert!((s.scenario.start.speed_m_s - 12_000.0).abs() < 1e-9);
+}
+
+#[test]
+fn two_flight_path_angles_give_different_runs() {
+    let a = state_from_query("preset=fire-ii&flight_path_deg=-10");
+    let b = state_from_query("preset=fire-ii&flight_path_deg=-40");
+    let (ga, gb) = (
+        a.current.summary.peak_deceleration.value,
+        b.current.summary.peak_deceleration.value,
+    );
+    assert!(gb > 2.0 * ga, "steeper entry, higher peak g: {ga} vs {gb}");
+}
+
+#[test]
+fn invalid_and_unknown_parameters_are_reported_and_ignored() {
+    let s = state_from_query(
+        "?preset=voyager&speed_km_s=abc&flight_path_deg=-95&view=side&warp=9&theme=&bank_deg=nan&t=-3&embed=yes",
+    );
+    let n = s.notices.join("\n");
+    for word in [
+        "preset=\"voyager\"",
+        "speed_km_s",
+        "flight_path_deg = -95",
+        "view=\"side\"",
+        "warp: unknown parameter",
+        "theme=\"\"",
+        "bank_deg",
+        "t=\"-3\"",
+        "embed=\"yes\"",
+    ] {
+        assert!(n.contains(word), "{word:?} not reported in:\n{n}");
+    }
+    assert_eq!(s.preset_id, "fire-ii", "the default preset");
+    assert_eq!(s.input(Input::Speed), 11.35, "the preset's value stays");
+    assert!(s.error.is_none());
+}
+
+#[test]
+fn query_round_trips() {
+    let mut s = state_from_query("preset=apollo-skip&bank_deg=60&lift_to_drag=0.25&view=globe");
+    s.set_input(Input::NoseRadius, 3.0);
+    let q = query_of(&s);
+    assert!(
+        q.contains("bank_deg=60") && q.contains("nose_radius_m=3") && q.contains("view=globe"),
+        "{q}"
+    );
+    assert!(
+        !q.contains("speed_km_s"),
+        "unchanged inputs stay out of the link: {q}"
+    );
+    let t = state_from_query(&q);
+    assert!(t.notices.is_empty(), "{:?}", t.notices);
+    for i in Input::ALL {
+        assert!((t.input(i) - s.input(i)).abs() < 1e-6, "{:?}", i);
+    }
+    assert_eq!(t.view, View::Globe);
+}
+
+#[test]
+fn a_valid_value_making_an_invalid_scenario_is_reported() {
+    // 20 km entry is within the slider's range but below shuttle-glide's 25 km stop altitude.
+    let s = state_from_query("preset=shuttle-glide&altitude_km=20");
+    assert!(
+        s.notices.iter().any(|n| n.contains("stop.altitude_km")),
+        "{:?}",
+        s.notices
+    );
+}
