@@ -62,6 +62,9 @@ fn simulate_default_preset_writes_json_and_csv() {
     assert!(v["heat_load_j_cm2"].as_f64().unwrap() > 0.0);
     assert!(v["peak_dynamic_pressure"]["value_pa"].as_f64().unwrap() > 0.0);
     assert!(v["peak_dynamic_pressure"]["time_s"].is_f64());
+    // The digest is the library's: the same run twice, bit for bit.
+    let again = edla::sim::preset("fire-ii").unwrap().scenario().run();
+    assert_eq!(v["digest"], again.digest());
 
     let csv_text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = csv_text.lines();

@@ -246,6 +246,7 @@ impl AppState {
         );
         if !self.camera_follows {
             self.figure.camera = camera;
+            self.figure.auto_framed = false;
         }
     }
 
@@ -297,6 +298,7 @@ impl AppState {
     /// The camera (the figure's).
     pub fn camera_mut(&mut self) -> &mut OrbitCamera {
         self.camera_follows = false;
+        self.figure.auto_framed = false;
         &mut self.figure.camera
     }
 

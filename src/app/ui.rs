@@ -283,17 +283,22 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
     for i in Input::ALL {
         let s = i.spec();
         let mut v = st.input(i);
-        let r = ui.add(
-            egui::Slider::new(&mut v, s.min..=s.max)
-                .logarithmic(s.logarithmic)
-                .text(format!(
-                    "{} ({})",
-                    s.label,
-                    if s.unit.is_empty() { "–" } else { s.unit }
-                ))
-                .max_decimals(3),
+        let title = format!(
+            "{} ({})",
+            s.label,
+            if s.unit.is_empty() { "-" } else { s.unit }
         );
-        let r = r.on_hover_text(s.help);
+        ui.label(&title).on_hover_text(s.help);
+        ui.spacing_mut().slider_width = (ui.available_width() - 80.0).max(60.0);
+        let r = ui
+            .add(
+                egui::Slider::new(&mut v, s.min..=s.max)
+                    .logarithmic(s.logarithmic)
+                    .max_decimals(3),
+            )
+            .on_hover_text(s.help);
+        // The slider carries the label for screen readers and keyboard users.
+        r.widget_info(|| egui::WidgetInfo::slider(true, v, &title));
         if r.changed() {
             st.set_input(i, v);
             changed = true;

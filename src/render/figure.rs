@@ -58,6 +58,8 @@ pub struct Figure {
     pub view: View,
     /// Colours.
     pub theme: Theme,
+    /// The camera was framed automatically: widen it for views narrower than they are tall.
+    pub auto_framed: bool,
 }
 
 impl Figure {
@@ -140,6 +142,7 @@ impl Figure {
             plots,
             view,
             theme,
+            auto_framed: true,
         }
     }
 
@@ -207,11 +210,17 @@ impl Figure {
     /// The globe in `rect`, with markers and captions painted over it.
     pub fn globe_ui(&self, ui: &mut egui::Ui, rect: Rect) {
         let ppp = ui.ctx().pixels_per_point();
+        // The framing fits the vertical field of view; a tall, narrow view needs more distance.
+        let mut camera = self.camera;
+        let aspect = rect.width() / rect.height().max(1.0);
+        if self.auto_framed && aspect < 1.0 {
+            camera.distance /= aspect;
+        }
         ui.painter().rect_filled(rect, 0.0, self.theme.space);
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(
             rect,
             GlobeCallback {
-                camera: self.camera,
+                camera,
                 scene: self.scene.clone(),
                 theme: self.theme,
                 viewport_px: [rect.width() * ppp, rect.height() * ppp],
@@ -222,10 +231,10 @@ impl Figure {
         let font = FontId::proportional(13.0);
         let mut placed: Vec<Rect> = Vec::new();
         for m in &self.scene.markers {
-            if self.camera.occluded(m.position) {
+            if camera.occluded(m.position) {
                 continue;
             }
-            let Some(p) = self.camera.project(
+            let Some(p) = camera.project(
                 m.position,
                 GVec2::new(rect.min.x, rect.min.y),
                 GVec2::new(rect.width(), rect.height()),

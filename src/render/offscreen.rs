@@ -76,6 +76,7 @@ use image::ImageEncoder as _;
 pub struct OffscreenRenderer {
     width: u32,
     height: u32,
+    pixels_per_point: f32,
     ctx: egui::Context,
     renderer: egui_wgpu::Renderer,
     color: wgpu::Texture,
@@ -87,8 +88,24 @@ pub struct OffscreenRenderer {
 }
 
 impl OffscreenRenderer {
-    /// A renderer for `width × height` images with `msaa_samples` (1 or 4).
+    /// A renderer for `width × height` images with `msaa_samples` (1 or 4), the figure layout
+    /// scaled from its design size ([`DESIGN_SIZE_PT`]).
     pub fn new(gpu: &Gpu, width: u32, height: u32, msaa_samples: u32) -> Result<Self, RenderError> {
+        let ppp = (width as f32 / DESIGN_SIZE_PT[0])
+            .min(height as f32 / DESIGN_SIZE_PT[1])
+            .max(0.25);
+        Self::new_with_scale(gpu, width, height, msaa_samples, ppp)
+    }
+
+    /// A renderer with an explicit scale: `pixels_per_point` physical pixels per egui point
+    /// (1 draws a UI at its window size, as a screenshot of it would).
+    pub fn new_with_scale(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        msaa_samples: u32,
+        pixels_per_point: f32,
+    ) -> Result<Self, RenderError> {
         let max = gpu.device.limits().max_texture_dimension_2d;
         if !(64..=max).contains(&width) || !(64..=max).contains(&height) {
             return Err(RenderError::Size { width, height, max });
@@ -165,6 +182,7 @@ impl OffscreenRenderer {
         Ok(Self {
             width,
             height,
+            pixels_per_point,
             ctx,
             renderer,
             color,
@@ -194,11 +212,9 @@ impl OffscreenRenderer {
         input
     }
 
-    /// Pixels per point: the design layout scaled to the image.
+    /// Physical pixels per egui point.
     pub fn pixels_per_point(&self) -> f32 {
-        (self.width as f32 / DESIGN_SIZE_PT[0])
-            .min(self.height as f32 / DESIGN_SIZE_PT[1])
-            .max(0.25)
+        self.pixels_per_point
     }
 
     /// Renders a figure and reads it back.

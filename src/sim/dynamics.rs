@@ -16,6 +16,7 @@
 //! The flat form keeps ṙ, V̇ and γ̇ without V²/r and the rotation, with λ, φ the east and north
 //! distances over R. The Cartesian form integrates Newton's law in the inertial frame.
 
+use crate::sim::math::DetMath;
 use nalgebra::Vector3;
 
 use super::forces::FlightConditions;
@@ -88,9 +89,9 @@ impl World {
         let c = self.conditions(t_s, r - self.planet.radius_m, v, s.mass_kg);
         let g = gravity::local(self.gravity, &self.planet, r, s.lat_rad);
         let w = self.omega_rad_s();
-        let (sg, cg) = s.flight_path_rad.sin_cos();
-        let (sp, cp) = s.lat_rad.sin_cos();
-        let (ss, cs) = s.heading_rad.sin_cos();
+        let (sg, cg) = s.flight_path_rad.dsin_cos();
+        let (sp, cp) = s.lat_rad.dsin_cos();
+        let (ss, cs) = s.heading_rad.dsin_cos();
         let (se, ce, sb, cb) = c.normal_force_angles();
         let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
         let w2r = w * w * r;
@@ -123,8 +124,8 @@ impl World {
         let v = s.speed_m_s;
         let c = self.conditions(t_s, s.r_m - big_r, v, s.mass_kg);
         let g = gravity::local(self.gravity, &self.planet, s.r_m, 0.0).down_m_s2;
-        let (sg, cg) = s.flight_path_rad.sin_cos();
-        let (ss, cs) = s.heading_rad.sin_cos();
+        let (sg, cg) = s.flight_path_rad.dsin_cos();
+        let (ss, cs) = s.heading_rad.dsin_cos();
         let (se, ce, sb, cb) = c.normal_force_angles();
         let normal = c.lift_m_s2 + c.thrust_m_s2 * se;
         // In vertical flight the heading is undefined and a side force cannot turn it: hold it.
@@ -160,9 +161,9 @@ impl World {
             let along = w / speed;
             let lift0 = lift_reference(&up, &along, t_s, self.omega_rad_s(), &pos);
             let side = along.cross(&lift0);
-            let (sb, cb) = c.bank_rad.sin_cos();
+            let (sb, cb) = c.bank_rad.dsin_cos();
             let normal_dir = lift0 * cb + side * sb;
-            let (se, ce) = c.thrust_angle_rad.sin_cos();
+            let (se, ce) = c.thrust_angle_rad.dsin_cos();
             accel += along * (c.thrust_m_s2 * ce - c.drag_m_s2)
                 + normal_dir * (c.lift_m_s2 + c.thrust_m_s2 * se);
         }
@@ -193,9 +194,9 @@ fn lift_reference(
     }
     let pr = rotate_z(pos, -omega_rad_s * t_s);
     let r = pr.norm();
-    let (sp, cp) = ((pr.z / r), (pr.x.hypot(pr.y) / r));
-    let lon = pr.y.atan2(pr.x);
-    let north = Vector3::new(-sp * lon.cos(), -sp * lon.sin(), cp);
+    let (sp, cp) = ((pr.z / r), (pr.x.dhypot(pr.y) / r));
+    let lon = pr.y.datan2(pr.x);
+    let north = Vector3::new(-sp * lon.dcos(), -sp * lon.dsin(), cp);
     let north_i = rotate_z(&north, omega_rad_s * t_s);
     let l = north_i - along * north_i.dot(along);
     l / l.norm()

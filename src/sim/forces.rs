@@ -5,6 +5,7 @@
 use super::atmosphere::AirState;
 use super::heating;
 use super::world::World;
+use crate::sim::math::DetMath;
 
 /// What the vehicle experiences at one instant (all accelerations are force per unit mass).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,11 +40,11 @@ impl FlightConditions {
         let (se, ce) = if self.thrust_angle_rad == 0.0 {
             (0.0, 1.0)
         } else {
-            self.thrust_angle_rad.sin_cos()
+            self.thrust_angle_rad.dsin_cos()
         };
         let has_normal = self.lift_m_s2 != 0.0 || (self.thrust_m_s2 != 0.0 && se != 0.0);
         let (sb, cb) = if has_normal && self.bank_rad != 0.0 {
-            self.bank_rad.sin_cos()
+            self.bank_rad.dsin_cos()
         } else {
             (0.0, 1.0)
         };
@@ -53,9 +54,9 @@ impl FlightConditions {
     /// Sensed acceleration: magnitude of the aerodynamic plus thrust acceleration (m/s²).
     pub fn sensed_acceleration_m_s2(&self) -> f64 {
         // Drag along −V, lift ⊥ V, thrust at ε from V in the lift plane.
-        let along = self.thrust_m_s2 * self.thrust_angle_rad.cos() - self.drag_m_s2;
-        let normal = self.lift_m_s2 + self.thrust_m_s2 * self.thrust_angle_rad.sin();
-        along.hypot(normal)
+        let along = self.thrust_m_s2 * self.thrust_angle_rad.dcos() - self.drag_m_s2;
+        let normal = self.lift_m_s2 + self.thrust_m_s2 * self.thrust_angle_rad.dsin();
+        along.dhypot(normal)
     }
 }
 

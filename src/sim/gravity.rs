@@ -1,5 +1,6 @@
 //! Gravity models: none, constant, inverse-square, inverse-square with J2.
 
+use crate::sim::math::DetMath;
 use nalgebra::Vector3;
 
 use super::planet::Planet;
@@ -62,7 +63,7 @@ pub fn local(model: GravityModel, planet: &Planet, r_m: f64, lat_rad: f64) -> Lo
         GravityModel::J2 => {
             let g_point = mu / (r_m * r_m);
             let k = planet.j2 * (planet.radius_m / r_m).powi(2);
-            let (s, c) = lat_rad.sin_cos();
+            let (s, c) = lat_rad.dsin_cos();
             LocalGravity {
                 down_m_s2: g_point * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)),
                 north_m_s2: -3.0 * g_point * k * s * c,
@@ -108,13 +109,17 @@ mod tests {
             let lon = 0.7f64;
             let r = EARTH.radius_m + 300e3;
             let pos = Vector3::new(
-                r * lat.cos() * lon.cos(),
-                r * lat.cos() * lon.sin(),
-                r * lat.sin(),
+                r * lat.dcos() * lon.dcos(),
+                r * lat.dcos() * lon.dsin(),
+                r * lat.dsin(),
             );
             let g = cartesian(GravityModel::J2, &EARTH, &pos);
             let up = pos / r;
-            let north = Vector3::new(-lat.sin() * lon.cos(), -lat.sin() * lon.sin(), lat.cos());
+            let north = Vector3::new(
+                -lat.dsin() * lon.dcos(),
+                -lat.dsin() * lon.dsin(),
+                lat.dcos(),
+            );
             let l = local(GravityModel::J2, &EARTH, r, lat);
             let scale = g.norm();
             assert!(

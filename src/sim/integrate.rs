@@ -7,6 +7,7 @@
 //! 2nd ed., §II.4–II.6 (their code DOPRI5).
 
 use super::state::{STATE_DIM, StateVector};
+use crate::sim::math::DetMath;
 
 /// Which integrator, with its settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -247,7 +248,7 @@ impl Integrator {
                     let (y1, k7, err, rcont5) = self.dopri_stages(f, t, y, &k1, h, rtol);
                     if err <= 1.0 {
                         // Accept; Hairer's controller with safety 0.9, growth ≤ 10.
-                        let fac = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 10.0);
+                        let fac = (0.9 * err.max(1e-10).dpowf(-0.2)).clamp(0.2, 10.0);
                         self.h_s = Some(h * fac);
                         self.f_next = Some((t + h, k7));
                         let c1 = y1 - y;
@@ -262,7 +263,7 @@ impl Integrator {
                         });
                     }
                     let fac = if err.is_finite() {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
+                        (0.9 * err.dpowf(-0.2)).clamp(0.2, 1.0)
                     } else {
                         0.25
                     };
@@ -379,7 +380,7 @@ impl Integrator {
         let h1 = if d1.max(d2) <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / d1.max(d2)).powf(0.2)
+            (0.01 / d1.max(d2)).dpowf(0.2)
         };
         (100.0 * h0).min(h1).min(h_cap)
     }
@@ -410,7 +411,7 @@ mod tests {
                     t = s.t1_s();
                     y = s.y1;
                 }
-                (y[0] - (-1.0f64).exp()).abs()
+                (y[0] - (-1.0f64).dexp()).abs()
             })
             .collect();
         let ratio = errs[0] / errs[1];
@@ -431,12 +432,12 @@ mod tests {
         while t < 5.0 - 1e-12 {
             let s = ig.step(&exp_decay, t, &y, 5.0 - t).unwrap();
             let tm = s.t0_s + 0.37 * s.h_s;
-            worst_dense = worst_dense.max((s.at(tm)[0] - (-tm).exp()).abs());
+            worst_dense = worst_dense.max((s.at(tm)[0] - (-tm).dexp()).abs());
             t = s.t1_s();
             y = s.y1;
         }
         // Global error of a 1e-10 controller over 5 time constants: below 1e-9.
-        assert!((y[0] - (-5.0f64).exp()).abs() < 1e-9);
+        assert!((y[0] - (-5.0f64).dexp()).abs() < 1e-9);
         // The 4th-order continuous extension: below 1e-8 inside steps.
         assert!(worst_dense < 1e-8, "{worst_dense}");
     }

@@ -11,6 +11,7 @@ pub mod forces;
 pub mod gravity;
 pub mod heating;
 pub mod integrate;
+pub mod math;
 pub mod planet;
 pub mod propagate;
 pub mod propulsion;

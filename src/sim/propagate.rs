@@ -8,6 +8,7 @@ use super::state::{SphericalState, StateVector};
 use super::trajectory::{Event, EventKind, Peak, Sample, Segment, StopReason, Summary, Trajectory};
 use super::units::G0_M_S2;
 use super::world::World;
+use crate::sim::math::DetMath;
 
 /// When a run stops (ground impact always stops it).
 #[derive(Debug, Clone, PartialEq)]
@@ -91,7 +92,7 @@ pub(crate) fn sample_of(
     let (lon, downrange) = match f {
         Formulation::Flat => (
             s.lon_rad,
-            big_r * (s.lon_rad - start.lon_rad).hypot(s.lat_rad - start.lat_rad),
+            big_r * (s.lon_rad - start.lon_rad).dhypot(s.lat_rad - start.lat_rad),
         ),
         Formulation::Spherical | Formulation::Cartesian => {
             let lon = (s.lon_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
@@ -99,9 +100,9 @@ pub(crate) fn sample_of(
             // Haversine central angle.
             let dphi = s.lat_rad - start.lat_rad;
             let dlam = s.lon_rad - start.lon_rad;
-            let a = (dphi / 2.0).sin().powi(2)
-                + start.lat_rad.cos() * s.lat_rad.cos() * (dlam / 2.0).sin().powi(2);
-            (lon, big_r * 2.0 * a.sqrt().min(1.0).asin())
+            let a = (dphi / 2.0).dsin().powi(2)
+                + start.lat_rad.dcos() * s.lat_rad.dcos() * (dlam / 2.0).dsin().powi(2);
+            (lon, big_r * 2.0 * a.sqrt().min(1.0).dasin())
         }
     };
     let c = &o.conditions;
@@ -201,8 +202,8 @@ pub fn propagate(
             break StopReason::StepLimit;
         }
         if form == Formulation::Spherical
-            && (obs.state.flight_path_rad.cos().abs() < SINGULARITY_COS
-                || obs.state.lat_rad.cos().abs() < SINGULARITY_COS)
+            && (obs.state.flight_path_rad.dcos().abs() < SINGULARITY_COS
+                || obs.state.lat_rad.dcos().abs() < SINGULARITY_COS)
         {
             y = obs.state.to_cartesian(t, world.omega_rad_s());
             form = Formulation::Cartesian;

@@ -1,5 +1,6 @@
 //! The state vectors of the two formulations and the conversions between them.
 
+use crate::sim::math::DetMath;
 use nalgebra::{SVector, Vector3};
 
 /// Number of state variables in either formulation.
@@ -63,10 +64,10 @@ impl SphericalState {
     /// Inertial Cartesian state vector at time `t_s` for a planet rotating at `omega_rad_s`
     /// (axes coincide with the planet-fixed ones at t = 0, z along the spin axis).
     pub fn to_cartesian(&self, t_s: f64, omega_rad_s: f64) -> StateVector {
-        let (sl, cl) = self.lon_rad.sin_cos();
-        let (sp, cp) = self.lat_rad.sin_cos();
-        let (sg, cg) = self.flight_path_rad.sin_cos();
-        let (ss, cs) = self.heading_rad.sin_cos();
+        let (sl, cl) = self.lon_rad.dsin_cos();
+        let (sp, cp) = self.lat_rad.dsin_cos();
+        let (sg, cg) = self.flight_path_rad.dsin_cos();
+        let (ss, cs) = self.heading_rad.dsin_cos();
         let up = Vector3::new(cp * cl, cp * sl, sp);
         let east = Vector3::new(-sl, cl, 0.0);
         let north = Vector3::new(-sp * cl, -sp * sl, cp);
@@ -95,10 +96,10 @@ impl SphericalState {
         let omega = Vector3::new(0.0, 0.0, omega_rad_s);
         let w = vel - omega.cross(&pos);
         let r = pos.norm();
-        let lat = (pos.z / r).clamp(-1.0, 1.0).asin();
-        let lon = pos.y.atan2(pos.x);
-        let (sl, cl) = lon.sin_cos();
-        let (sp, cp) = lat.sin_cos();
+        let lat = (pos.z / r).clamp(-1.0, 1.0).dasin();
+        let lon = pos.y.datan2(pos.x);
+        let (sl, cl) = lon.dsin_cos();
+        let (sp, cp) = lat.dsin_cos();
         let up = pos / r;
         let east = Vector3::new(-sl, cl, 0.0);
         let north = Vector3::new(-sp * cl, -sp * sl, cp);
@@ -110,11 +111,11 @@ impl SphericalState {
             lat_rad: lat,
             speed_m_s: speed,
             flight_path_rad: if speed > 0.0 {
-                (w_up / speed).clamp(-1.0, 1.0).asin()
+                (w_up / speed).clamp(-1.0, 1.0).dasin()
             } else {
                 0.0
             },
-            heading_rad: w.dot(&east).atan2(w.dot(&north)),
+            heading_rad: w.dot(&east).datan2(w.dot(&north)),
             mass_kg: y[6],
             heat_load_j_m2: y[7],
         }
@@ -123,7 +124,7 @@ impl SphericalState {
 
 /// Rotates `v` by `angle_rad` about the z axis.
 pub fn rotate_z(v: &Vector3<f64>, angle_rad: f64) -> Vector3<f64> {
-    let (s, c) = angle_rad.sin_cos();
+    let (s, c) = angle_rad.dsin_cos();
     Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
 }
 

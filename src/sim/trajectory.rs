@@ -193,6 +193,31 @@ impl Trajectory {
         self.events.iter().find(|e| e.kind == kind)
     }
 
+    /// A digest of the samples (FNV-1a over the bits of every sample's time, state and heat
+    /// load, hex): equal digests mean bit-identical trajectories, e.g. native against wasm.
+    pub fn digest(&self) -> String {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for s in &self.samples {
+            for v in [
+                s.t_s,
+                s.alt_m,
+                s.speed_m_s,
+                s.flight_path_rad,
+                s.heading_rad,
+                s.lat_rad,
+                s.lon_rad,
+                s.heat_load_j_m2,
+                s.mass_kg,
+            ] {
+                for b in v.to_bits().to_le_bytes() {
+                    h ^= u64::from(b);
+                    h = h.wrapping_mul(0x0000_0100_0000_01b3);
+                }
+            }
+        }
+        format!("{h:016x}-{}", self.samples.len())
+    }
+
     /// Writes the samples as CSV, one row per sample, units in the column names.
     pub fn to_csv(&self) -> String {
         let mut out = String::from(
@@ -268,6 +293,7 @@ impl Trajectory {
                 "speed_m_s": e.speed_m_s,
             })).collect::<Vec<_>>(),
             "samples": self.samples.len(),
+            "digest": self.digest(),
         })
     }
 }

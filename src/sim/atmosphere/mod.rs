@@ -3,6 +3,7 @@
 //! Every model answers the same question: at geometric altitude h (m), what are the density
 //! (kg/m³), pressure (Pa), temperature (K) and speed of sound (m/s)?
 
+use crate::sim::math::DetMath;
 mod table;
 mod us76;
 
@@ -84,7 +85,7 @@ impl Exponential {
 
     /// Air state at altitude `alt_m`.
     pub fn at(&self, alt_m: f64) -> AirState {
-        let rho = self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).exp();
+        let rho = self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).dexp();
         AirState {
             density_kg_m3: rho,
             pressure_pa: rho * self.gas_constant_j_kg_k * self.temperature_k,

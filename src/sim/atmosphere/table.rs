@@ -9,6 +9,7 @@
 //! holds.
 
 use super::AirState;
+use crate::sim::math::DetMath;
 
 /// Why a table could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -97,8 +98,8 @@ impl AtmosphereTable {
         Ok(Self {
             alt_m: rows.iter().map(|r| r[0]).collect(),
             temperature_k: rows.iter().map(|r| r[1]).collect(),
-            ln_pressure: rows.iter().map(|r| r[2].ln()).collect(),
-            ln_density: rows.iter().map(|r| r[3].ln()).collect(),
+            ln_pressure: rows.iter().map(|r| r[2].dln()).collect(),
+            ln_density: rows.iter().map(|r| r[3].dln()).collect(),
             speed_of_sound_m_s: rows.iter().map(|r| r[4]).collect(),
         })
     }
@@ -122,8 +123,8 @@ impl AtmosphereTable {
         let fc = f.min(1.0);
         let lerp_clamped = |v: &[f64]| v[i] + fc * (v[i + 1] - v[i]);
         AirState {
-            density_kg_m3: lerp(&self.ln_density).exp(),
-            pressure_pa: lerp(&self.ln_pressure).exp(),
+            density_kg_m3: lerp(&self.ln_density).dexp(),
+            pressure_pa: lerp(&self.ln_pressure).dexp(),
             temperature_k: lerp_clamped(&self.temperature_k),
             speed_of_sound_m_s: lerp_clamped(&self.speed_of_sound_m_s),
         }
@@ -131,8 +132,8 @@ impl AtmosphereTable {
 
     fn row(&self, i: usize) -> AirState {
         AirState {
-            density_kg_m3: self.ln_density[i].exp(),
-            pressure_pa: self.ln_pressure[i].exp(),
+            density_kg_m3: self.ln_density[i].dexp(),
+            pressure_pa: self.ln_pressure[i].dexp(),
             temperature_k: self.temperature_k[i],
             speed_of_sound_m_s: self.speed_of_sound_m_s[i],
         }
@@ -183,15 +184,15 @@ mod tests {
             [
                 14_000.0,
                 250.0,
-                1.0e5 * (-2.0f64).exp(),
-                (-2.0f64).exp(),
+                1.0e5 * (-2.0f64).dexp(),
+                (-2.0f64).dexp(),
                 300.0,
             ],
         ])
         .unwrap();
-        assert!((t.at(7000.0).density_kg_m3 - (-1.0f64).exp()).abs() < 1e-15);
+        assert!((t.at(7000.0).density_kg_m3 - (-1.0f64).dexp()).abs() < 1e-15);
         // Above the top the scale height continues.
-        assert!((t.at(21_000.0).density_kg_m3 - (-3.0f64).exp()).abs() < 1e-15);
+        assert!((t.at(21_000.0).density_kg_m3 - (-3.0f64).dexp()).abs() < 1e-15);
     }
 
     #[test]

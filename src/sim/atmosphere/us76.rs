@@ -6,6 +6,7 @@
 //! represented by a table generated from an independent implementation of it
 //! (`data/atmospheres/us76-upper.dat`, see `data/README.md`), interpolated in log density.
 
+use crate::sim::math::DetMath;
 use std::sync::OnceLock;
 
 use super::{AirState, AtmosphereTable};
@@ -59,9 +60,9 @@ fn base_pressures() -> &'static [f64; 7] {
 fn layer_pressure(pb: f64, tb: f64, l: f64, dh: f64) -> f64 {
     let k = G0 * M0 / R_STAR;
     if l == 0.0 {
-        pb * (-k * dh / tb).exp()
+        pb * (-k * dh / tb).dexp()
     } else {
-        pb * (tb / (tb + l * dh)).powf(k / l)
+        pb * (tb / (tb + l * dh)).dpowf(k / l)
     }
 }
 

@@ -1,6 +1,7 @@
 //! Allen & Eggers ballistic entry (NACA Report 1381, 1958): no gravity, no lift, a constant
 //! flight-path angle γ_E and an exponential atmosphere ρ = ρ0 e^(−h/H); β = m / (C_D S).
 
+use crate::sim::math::DetMath;
 /// The inputs of the closed form.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BallisticEntry {
@@ -22,26 +23,26 @@ impl BallisticEntry {
     /// at a finite entry interface h0 with V0 matches the closed form with this V_E (at 120 km
     /// on Earth the correction is ~1e-6 relative).
     pub fn with_speed_at(mut self, alt_m: f64, speed_m_s: f64) -> Self {
-        let s = self.flight_path_rad.sin().abs();
+        let s = self.flight_path_rad.dsin().abs();
         self.entry_speed_m_s = speed_m_s
             * (self.density_kg_m3(alt_m) * self.scale_height_m
                 / (2.0 * self.ballistic_coefficient_kg_m2 * s))
-                .exp();
+                .dexp();
         self
     }
 
     /// Density at altitude `alt_m` (kg/m³).
     pub fn density_kg_m3(&self, alt_m: f64) -> f64 {
-        self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).exp()
+        self.surface_density_kg_m3 * (-alt_m / self.scale_height_m).dexp()
     }
 
     /// Speed at altitude `alt_m`: V = V_E exp(−ρ H / (2 β sin|γ|)) (m/s).
     pub fn speed_m_s(&self, alt_m: f64) -> f64 {
-        let s = self.flight_path_rad.sin().abs();
+        let s = self.flight_path_rad.dsin().abs();
         self.entry_speed_m_s
             * (-self.density_kg_m3(alt_m) * self.scale_height_m
                 / (2.0 * self.ballistic_coefficient_kg_m2 * s))
-                .exp()
+                .dexp()
     }
 
     /// Deceleration at altitude `alt_m` (m/s²): ρ V² / (2β).
@@ -52,32 +53,32 @@ impl BallisticEntry {
 
     /// Peak deceleration V_E² sin|γ| / (2 e H) (m/s²), independent of β.
     pub fn peak_deceleration_m_s2(&self) -> f64 {
-        self.entry_speed_m_s.powi(2) * self.flight_path_rad.sin().abs()
+        self.entry_speed_m_s.powi(2) * self.flight_path_rad.dsin().abs()
             / (2.0 * std::f64::consts::E * self.scale_height_m)
     }
 
     /// Speed at peak deceleration: V_E e^(−1/2) (m/s).
     pub fn speed_at_peak_deceleration_m_s(&self) -> f64 {
-        self.entry_speed_m_s * (-0.5f64).exp()
+        self.entry_speed_m_s * (-0.5f64).dexp()
     }
 
     /// Altitude of peak deceleration (m): where ρ = β sin|γ| / H.
     pub fn altitude_at_peak_deceleration_m(&self) -> f64 {
-        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.sin().abs()
+        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.dsin().abs()
             / self.scale_height_m;
-        self.scale_height_m * (self.surface_density_kg_m3 / rho).ln()
+        self.scale_height_m * (self.surface_density_kg_m3 / rho).dln()
     }
 
     /// Speed at peak Sutton–Graves heating (q ∝ √ρ V³): V_E e^(−1/6) (m/s).
     pub fn speed_at_peak_heating_m_s(&self) -> f64 {
-        self.entry_speed_m_s * (-1.0f64 / 6.0).exp()
+        self.entry_speed_m_s * (-1.0f64 / 6.0).dexp()
     }
 
     /// Altitude of peak Sutton–Graves heating (m): where ρ = β sin|γ| / (3H).
     pub fn altitude_at_peak_heating_m(&self) -> f64 {
-        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.sin().abs()
+        let rho = self.ballistic_coefficient_kg_m2 * self.flight_path_rad.dsin().abs()
             / (3.0 * self.scale_height_m);
-        self.scale_height_m * (self.surface_density_kg_m3 / rho).ln()
+        self.scale_height_m * (self.surface_density_kg_m3 / rho).dln()
     }
 }
 
