@@ -4,7 +4,10 @@
 #   - the Rust toolchain's clippy and rustfmt components;
 #   - the software rasterizers the renderer uses when there is no GPU: lavapipe (Vulkan,
 #     mesa-vulkan-drivers + libvulkan1) and llvmpipe through EGL (libegl1, libegl-mesa0,
-#     libgl1-mesa-dri).
+#     libgl1-mesa-dri);
+#   - for the browser build and its test: chromium (headless, WebGL2 through SwiftShader),
+#     binaryen (wasm-opt), nodejs and npm (playwright-core drives chromium). web/build.sh adds
+#     the wasm32 target and wasm-bindgen-cli itself.
 set -euo pipefail
 
 have() { command -v "$1" >/dev/null 2>&1; }
@@ -16,7 +19,9 @@ if ! have cargo; then
 fi
 rustup component add clippy rustfmt >/dev/null 2>&1 || true
 
-apt_packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri)
+apt_packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri chromium binaryen)
+command -v node >/dev/null 2>&1 || apt_packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || apt_packages+=(npm)
 missing=()
 for p in "${apt_packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -24,6 +24,10 @@ pub struct EdlaApp<P: Platform> {
     pub ui_state: UiState,
     /// Files and address bar.
     pub platform: P,
+    /// CPU time of the last frame's UI pass, re-simulation included (ms).
+    pub frame_cpu_ms: f64,
+    /// Frames drawn so far.
+    pub frames: u64,
     last_time: Option<f64>,
 }
 
@@ -39,13 +43,16 @@ impl<P: Platform> EdlaApp<P> {
             state,
             ui_state: UiState::default(),
             platform,
+            frame_cpu_ms: 0.0,
+            frames: 0,
             last_time: None,
         }
     }
 }
 
-impl<P: Platform> eframe::App for EdlaApp<P> {
+impl<P: Platform + 'static> eframe::App for EdlaApp<P> {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let t0 = web_time::Instant::now();
         let now = ui.ctx().input(|i| i.time);
         let dt = self.last_time.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
         self.last_time = Some(now);
@@ -56,5 +63,12 @@ impl<P: Platform> eframe::App for EdlaApp<P> {
             &mut self.platform,
             dt,
         );
+        self.frame_cpu_ms = t0.elapsed().as_secs_f64() * 1e3;
+        self.frames += 1;
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(self)
     }
 }

@@ -299,7 +299,8 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             .on_hover_text(s.help);
         // The slider carries the label for screen readers and keyboard users.
         r.widget_info(|| egui::WidgetInfo::slider(true, v, &title));
-        if r.changed() {
+        // Ignore the slider's own re-rounding of a value nobody moved.
+        if r.changed() && (v - st.input(i)).abs() > 1e-6 * st.input(i).abs().max(1e-9) {
             st.set_input(i, v);
             changed = true;
             dragging |= r.dragged();

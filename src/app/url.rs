@@ -146,7 +146,7 @@ pub fn query_of(s: &AppState) -> String {
     let base = s.preset_inputs();
     for i in Input::ALL {
         let v = s.input(i);
-        if (v - base[i as usize]).abs() > 1e-9 * v.abs().max(1.0) {
+        if (v - base[i as usize]).abs() > 1e-6 * v.abs().max(1e-9) {
             parts.push(format!("{}={}", i.spec().key, trim(v)));
         }
     }

@@ -39,7 +39,7 @@ impl View {
 }
 
 /// Points per curve in the plots (resampled from the continuous output).
-const CURVE_POINTS: usize = 600;
+const CURVE_POINTS: usize = 300;
 
 /// A figure ready to lay out.
 #[derive(Clone)]

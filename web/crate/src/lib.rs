@@ -1,0 +1,317 @@
+//! EDLA in the browser: starts the app on `<canvas id="app">` with the page's query string as
+//! its state, gives it the browser's files and address bar, and exposes small hooks for the
+//! headless-browser test (`web/test/browser.mjs`).
+//!
+//! Exports: `start()`; `set_input(key, value)` (as if a slider moved); `metrics()` (JSON);
+//! `digest(query)` (the trajectory digest of a scenario, to compare with native); and
+//! `has_panicked()`.
+
+#![cfg(target_arch = "wasm32")]
+
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::rc::Rc;
+
+use edla::app::inputs::Input;
+use edla::app::{AppState, EdlaApp, Platform};
+use wasm_bindgen::prelude::*;
+
+thread_local! {
+    static RUNNER: RefCell<Option<eframe::WebRunner>> = const { RefCell::new(None) };
+    static CTX: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
+}
+
+type Imports = Rc<RefCell<VecDeque<(String, String)>>>;
+
+/// The browser as the app's platform.
+struct WebPlatform {
+    imports: Imports,
+}
+
+fn window() -> web_sys::Window {
+    web_sys::window().expect("a browser window")
+}
+
+fn repaint() {
+    CTX.with(|c| {
+        if let Some(ctx) = &*c.borrow() {
+            ctx.request_repaint();
+        }
+    });
+}
+
+impl Platform for WebPlatform {
+    fn save(&mut self, name: &str, bytes: &[u8], mime: &str) -> String {
+        let download = || -> Result<(), JsValue> {
+            let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+            let opts = web_sys::BlobPropertyBag::new();
+            opts.set_type(mime);
+            let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts)?;
+            let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+            let a: web_sys::HtmlAnchorElement = window()
+                .document()
+                .ok_or("no document")?
+                .create_element("a")?
+                .dyn_into()?;
+            a.set_href(&url);
+            a.set_download(name);
+            a.click();
+            web_sys::Url::revoke_object_url(&url)?;
+            Ok(())
+        };
+        match download() {
+            Ok(()) => format!("downloaded {name}"),
+            Err(e) => format!("{name}: download failed: {e:?}"),
+        }
+    }
+
+    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
+        // The current view is what the canvas shows: take its pixels.
+        let canvas: web_sys::HtmlCanvasElement = window()
+            .document()
+            .and_then(|d| d.get_element_by_id("app"))
+            .and_then(|e| e.dyn_into().ok())
+            .ok_or("no canvas")?;
+        let url = canvas
+            .to_data_url_with_type("image/png")
+            .map_err(|e| format!("{e:?}"))?;
+        let b64 = url
+            .split_once(',')
+            .map(|(_, b)| b)
+            .ok_or("not a data URL")?;
+        let bin = window().atob(b64).map_err(|e| format!("{e:?}"))?;
+        Ok(bin.chars().map(|c| c as u8).collect())
+    }
+
+    fn set_query(&mut self, query: &str) {
+        if let Ok(h) = window().history() {
+            let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(query));
+        }
+    }
+
+    fn pick_toml(&mut self) {
+        let imports = self.imports.clone();
+        let pick = || -> Result<(), JsValue> {
+            let input: web_sys::HtmlInputElement = window()
+                .document()
+                .ok_or("no document")?
+                .create_element("input")?
+                .dyn_into()?;
+            input.set_type("file");
+            input.set_accept(".toml,text/plain");
+            let el = input.clone();
+            let on_change = Closure::<dyn FnMut()>::new(move || {
+                if let Some(file) = el.files().and_then(|f| f.get(0)) {
+                    let imports = imports.clone();
+                    let name = file.name();
+                    wasm_bindgen_futures::spawn_local(async move {
+                        if let Ok(text) = wasm_bindgen_futures::JsFuture::from(file.text()).await {
+                            imports
+                                .borrow_mut()
+                                .push_back((name, text.as_string().unwrap_or_default()));
+                            repaint();
+                        }
+                    });
+                }
+            });
+            input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+            on_change.forget();
+            input.click();
+            Ok(())
+        };
+        if let Err(e) = pick() {
+            log::error!("file picker: {e:?}");
+        }
+    }
+
+    fn take_import(&mut self) -> Option<(String, String)> {
+        self.imports.borrow_mut().pop_front()
+    }
+
+    fn accept_dropped(&mut self, name: String, file: egui::DroppedFileHandle) {
+        let imports = self.imports.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = match file.bytes_async().await {
+                Ok(b) => String::from_utf8(b).unwrap_or_default(),
+                Err(e) => {
+                    log::error!("{name}: {e}");
+                    return;
+                }
+            };
+            imports.borrow_mut().push_back((name, text));
+            repaint();
+        });
+    }
+}
+
+/// The app, plus the page properties the test harness reads after each frame.
+struct WebApp {
+    inner: EdlaApp<WebPlatform>,
+    pending: Vec<(Input, f64)>,
+    last_update_ms: f64,
+}
+
+fn set_prop(name: &str, value: &JsValue) {
+    let _ = js_sys::Reflect::set(&window(), &JsValue::from_str(name), value);
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let t0 = window().performance().map_or(0.0, |p| p.now());
+        if !self.pending.is_empty() {
+            for (i, v) in self.pending.drain(..) {
+                self.inner.state.set_input(i, v);
+            }
+            self.inner.state.resimulate(false);
+            self.last_update_ms = self.inner.state.last_update_ms;
+        }
+        self.inner.ui(ui, frame);
+        let t1 = window().performance().map_or(0.0, |p| p.now());
+        if self.inner.frames == 1 {
+            set_prop("__edla_first_frame_ms", &JsValue::from_f64(t1));
+            if let Some(rs) = frame.wgpu_render_state() {
+                let info = rs.adapter.get_info();
+                set_prop(
+                    "__edla_backend",
+                    &JsValue::from_str(&info.backend.to_string()),
+                );
+                set_prop("__edla_adapter", &JsValue::from_str(&info.name));
+            }
+            set_prop("__edla_ready", &JsValue::TRUE);
+        }
+        set_prop(
+            "__edla_frames",
+            &JsValue::from_f64(self.inner.frames as f64),
+        );
+        set_prop("__edla_frame_ms", &JsValue::from_f64(t1 - t0));
+    }
+
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(self)
+    }
+}
+
+fn show_error(msg: &str) {
+    log::error!("{msg}");
+    let Some(doc) = window().document() else {
+        return;
+    };
+    if let Some(el) = doc.get_element_by_id("error") {
+        el.set_text_content(Some(msg));
+        let _ = el.set_attribute("style", "display:block");
+    }
+    if let Some(c) = doc.get_element_by_id("app") {
+        let _ = c.set_attribute("style", "display:none");
+    }
+}
+
+fn probe_graphics() -> String {
+    let w = window();
+    let has_gpu = js_sys::Reflect::has(&w.navigator(), &"gpu".into()).unwrap_or(false);
+    let has_webgl2 = w
+        .document()
+        .and_then(|d| d.create_element("canvas").ok())
+        .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        .and_then(|c| c.get_context("webgl2").ok().flatten())
+        .is_some();
+    format!("navigator.gpu present: {has_gpu}; WebGL2 available: {has_webgl2}")
+}
+
+/// Starts the app on `<canvas id="app">`; on failure the page's `#error` box says why.
+#[wasm_bindgen]
+pub async fn start() -> Result<(), JsValue> {
+    eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+    let r = start_inner().await;
+    if let Err(e) = &r {
+        let e = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+        show_error(&format!(
+            "EDLA could not start: {e}\n\nIt needs WebGPU or WebGL2 in the browser. {}",
+            probe_graphics()
+        ));
+    }
+    r
+}
+
+async fn start_inner() -> Result<(), JsValue> {
+    let query = window().location().search().unwrap_or_default();
+    let state = edla::app::url::state_from_query(&query);
+    for n in &state.notices {
+        log::warn!("{n}");
+    }
+    let canvas: web_sys::HtmlCanvasElement = window()
+        .document()
+        .ok_or("no document")?
+        .get_element_by_id("app")
+        .ok_or("no <canvas id=\"app\"> in the page")?
+        .dyn_into()
+        .map_err(|_| "#app is not a canvas")?;
+    let options = eframe::WebOptions {
+        depth_buffer: 32,
+        ..Default::default()
+    };
+    let runner = eframe::WebRunner::new();
+    RUNNER.with(|r| *r.borrow_mut() = Some(runner.clone()));
+    runner
+        .start(
+            canvas,
+            options,
+            Box::new(move |cc| {
+                CTX.with(|c| *c.borrow_mut() = Some(cc.egui_ctx.clone()));
+                let platform = WebPlatform {
+                    imports: Rc::new(RefCell::new(VecDeque::new())),
+                };
+                Ok(Box::new(WebApp {
+                    inner: EdlaApp::new(cc, state, platform),
+                    pending: Vec::new(),
+                    last_update_ms: 0.0,
+                }))
+            }),
+        )
+        .await
+}
+
+/// Sets an input as if its slider moved (key as in the URL, e.g. `flight_path_deg`); the app
+/// re-simulates and redraws on the next frame.
+#[wasm_bindgen]
+pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
+    let input = Input::by_key(key).ok_or_else(|| format!("unknown input {key:?}"))?;
+    input
+        .spec()
+        .check(value)
+        .map_err(|e| JsValue::from_str(&e))?;
+    let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
+    runner
+        .app_mut::<WebApp>()
+        .ok_or("app not running")?
+        .pending
+        .push((input, value));
+    repaint();
+    Ok(())
+}
+
+/// `{"frames": …, "last_update_ms": …, "query": …}`: counters for the test harness.
+#[wasm_bindgen]
+pub fn metrics() -> Result<String, JsValue> {
+    let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
+    let app = runner.app_mut::<WebApp>().ok_or("app not running")?;
+    Ok(format!(
+        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{}}}",
+        app.inner.frames,
+        app.last_update_ms,
+        app.inner.frame_cpu_ms,
+        app.inner.state.current.summary.peak_deceleration.value
+    ))
+}
+
+/// The trajectory digest of the scenario a query string describes (compare with
+/// `edla simulate --json`'s `digest`).
+#[wasm_bindgen]
+pub fn digest(query: &str) -> String {
+    edla::app::url::state_from_query(query).current.digest()
+}
+
+/// Whether the app panicked.
+#[wasm_bindgen]
+pub fn has_panicked() -> bool {
+    RUNNER.with(|r| r.borrow().as_ref().is_some_and(|r| r.has_panicked()))
+}

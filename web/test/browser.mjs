@@ -1,0 +1,204 @@
+// Headless-Chromium test of the built bundle (run web/build.sh first):
+//   cd web/test && npm install && node browser.mjs
+// Starts web/serve.sh on 127.0.0.1:$PORT (default 8765) unless one answers. Screenshots go to
+// $OUT (default web/test/out); their paths are printed. Uses playwright-core with Debian's
+// chromium (no browser download). Without a GPU Chromium offers no WebGPU adapter, so the app
+// runs on WebGL2 through SwiftShader: that is the path tested here.
+
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import { spawn, execFileSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, writeFileSync, rmSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const HERE = dirname(fileURLToPath(import.meta.url));
+const WEB = join(HERE, '..');
+const ROOT = join(WEB, '..');
+const PORT = Number(process.env.PORT || 8765);
+const BASE = `http://127.0.0.1:${PORT}/`;
+const OUT = process.env.OUT || join(HERE, 'out');
+const VIEWPORT = { width: 1280, height: 720 };
+const ARGS = ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+let passed = 0, failed = 0;
+const check = (ok, what, detail = '') => {
+  if (ok) passed++; else failed++;
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
+};
+const f1 = (x) => (typeof x === 'number' ? x.toFixed(1) : String(x));
+const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+
+async function reachable() {
+  try { return (await fetch(BASE, { signal: AbortSignal.timeout(1000) })).ok; } catch { return false; }
+}
+
+async function ensureServer() {
+  if (await reachable()) return;
+  const proc = spawn('bash', [join(WEB, 'serve.sh'), String(PORT)], { stdio: ['ignore', 'ignore', 'inherit'] });
+  process.on('exit', () => proc.kill());
+  for (let i = 0; i < 100 && !(await reachable()); i++) await new Promise((r) => setTimeout(r, 100));
+  if (!(await reachable())) throw new Error(`server on ${BASE} did not come up`);
+}
+
+function stats(img, [x0, y0, x1, y1]) {
+  let n = 0, sum = 0, sum2 = 0;
+  for (let y = Math.floor(y0 * img.height); y < Math.floor(y1 * img.height); y++) {
+    for (let x = Math.floor(x0 * img.width); x < Math.floor(x1 * img.width); x++) {
+      const i = (y * img.width + x) * 4;
+      const l = 0.2126 * img.data[i] + 0.7152 * img.data[i + 1] + 0.0722 * img.data[i + 2];
+      n++; sum += l; sum2 += l * l;
+    }
+  }
+  const mean = sum / n;
+  return { mean, variance: sum2 / n - mean * mean };
+}
+
+function diffFraction(a, b, [x0, y0, x1, y1]) {
+  let n = 0, d = 0;
+  for (let y = Math.floor(y0 * a.height); y < Math.floor(y1 * a.height); y++) {
+    for (let x = Math.floor(x0 * a.width); x < Math.floor(x1 * a.width); x++) {
+      const i = (y * a.width + x) * 4;
+      n++;
+      if ([0, 1, 2].some((k) => Math.abs(a.data[i + k] - b.data[i + k]) > 16)) d++;
+    }
+  }
+  return d / n;
+}
+
+async function launch(extra = []) {
+  const dir = mkdtempSync(join(tmpdir(), 'edla-chromium-'));
+  const context = await chromium.launchPersistentContext(dir, {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args: [...ARGS, ...extra],
+    viewport: VIEWPORT, deviceScaleFactor: 1,
+  });
+  return { context, cleanup: async () => { await context.close(); rmSync(dir, { recursive: true, force: true }); } };
+}
+
+async function open(context, path) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => errors.push(`requestfailed: ${r.url()}`));
+  await page.goto(BASE + path, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.__edla_ready === true || getComputedStyle(document.getElementById('error')).display === 'block', null, { timeout: 180_000 });
+  const info = await page.evaluate(() => ({
+    ready: window.__edla_ready === true, error: document.getElementById('error').textContent,
+    backend: window.__edla_backend, adapter: window.__edla_adapter, first: window.__edla_first_frame_ms,
+    wasm: window.__edla_t?.wasm_ready, search: location.search,
+  }));
+  return { page, errors, info };
+}
+
+async function redraw(page, key, value) {
+  return page.evaluate(async ([k, v]) => {
+    const api = window.__edla_api;
+    const f0 = window.__edla_frames;
+    const raf = () => new Promise((r) => requestAnimationFrame(r));
+    const t0 = performance.now();
+    api.set_input(k, v);
+    while (window.__edla_frames <= f0) await raf();
+    const gl = document.getElementById('app').getContext('webgl2');
+    if (gl) gl.finish();
+    const m = JSON.parse(api.metrics());
+    return { e2e_ms: performance.now() - t0, frame_ms: window.__edla_frame_ms, sim_ms: m.last_update_ms, peak_g: m.peak_g };
+  }, [key, value]);
+}
+
+const PLOTS = [0.25, 0.1, 0.98, 0.9];
+
+async function main() {
+  mkdirSync(OUT, { recursive: true });
+  await ensureServer();
+  const wasmType = (await fetch(BASE + 'edla_web_bg.wasm', { method: 'HEAD' })).headers.get('content-type');
+  check(wasmType === 'application/wasm', 'wasm served as application/wasm', wasmType);
+  const { context, cleanup } = await launch();
+  const shots = {};
+  const report = {};
+  try {
+    for (const gamma of [-8, -30]) {
+      const q = `?preset=fire-ii&flight_path_deg=${gamma}&view=plots`;
+      const { page, errors, info } = await open(context, q);
+      check(info.ready, `${q}: first frame painted`, info.ready ? `${info.backend}, ${info.adapter}` : info.error);
+      const file = join(OUT, `fire-ii-gamma${gamma}.png`);
+      const img = PNG.sync.read(await page.screenshot({ path: file }));
+      console.log(`     screenshot: ${file}`);
+      shots[gamma] = img;
+      const s = stats(img, [0, 0, 1, 1]);
+      check(s.variance > 100, `${q}: canvas not blank`, `luminance variance ${f1(s.variance)}`);
+      console.log(`     time to first frame: ${f1(info.first)} ms after navigation start (wasm ready at ${f1(info.wasm)} ms)`);
+      report[gamma] = { info };
+      if (gamma === -30) {
+        const samples = [];
+        for (const v of [-10, -25, -12, -28, -15, -22, -18, -30]) samples.push(await redraw(page, 'flight_path_deg', v));
+        const warm = samples.slice(1);
+        const cpu = median(warm.map((x) => x.frame_ms));
+        console.log(`     re-simulation + redraw, median of ${warm.length}: app frame CPU ${f1(cpu)} ms (re-simulation + figure ${f1(median(warm.map((x) => x.sim_ms)))} ms), ` +
+          `set_input -> frame drawn and GL finished ${f1(median(warm.map((x) => x.e2e_ms)))} ms`);
+        check(cpu <= 16, 're-simulation + UI frame fits in 16 ms', `${f1(cpu)} ms`);
+        check(new Set(samples.map((x) => x.peak_g.toFixed(6))).size === samples.length, 'each slider value re-simulated (distinct peak g)');
+        report.redraw = samples;
+        const url = await page.evaluate(() => location.search);
+        check(url.includes('flight_path_deg=-30'), 'address bar follows the state (share link)', url);
+        // Native and wasm fly the identical trajectory.
+        const query = 'preset=stardust&flight_path_deg=-9.5&bank_deg=10&lift_to_drag=0.1';
+        const wasmDigest = await page.evaluate((qq) => window.__edla_api.digest(qq), query);
+        const out = join(OUT, 'native.json');
+        const toml = join(OUT, 'native.toml');
+        const st = execFileSync('cargo', ['run', '-q', '--example', 'scenario_of_query', '--', query, toml], { cwd: ROOT, encoding: 'utf8' });
+        execFileSync('cargo', ['run', '-q', '--', 'simulate', toml, '--json', out], { cwd: ROOT, encoding: 'utf8' });
+        const nativeDigest = JSON.parse(readFileSync(out, 'utf8')).digest;
+        check(wasmDigest === nativeDigest, 'wasm and native trajectories identical (sample digest)', `${wasmDigest} vs ${nativeDigest}${st ? '' : ''}`);
+        report.digest = { wasmDigest, nativeDigest };
+      }
+      check(errors.length === 0, `${q}: no console errors`, errors.join(' | '));
+      await page.close();
+    }
+    const d = diffFraction(shots[-8], shots[-30], PLOTS);
+    check(d > 0.01, 'plots differ between flight_path_deg=-8 and -30', `${(d * 100).toFixed(1)} % of plot pixels differ`);
+
+    // Invalid URL values are reported in the page, never a panic.
+    const bad = await open(context, '?preset=fire-ii&flight_path_deg=-95&speed_km_s=fast');
+    const badFile = join(OUT, 'invalid-url.png');
+    await bad.page.screenshot({ path: badFile });
+    const panicked = await bad.page.evaluate(() => window.__edla_api.has_panicked());
+    check(bad.info.ready && !panicked, 'invalid URL values: app runs', `screenshot ${badFile}`);
+    await bad.page.close();
+
+    // The mock course page with two embedded simulators.
+    const page = await context.newPage();
+    const errs = [];
+    page.on('console', (m) => { if (m.type() === 'error') errs.push(m.text()); });
+    await page.goto(BASE + 'embed-example.html', { waitUntil: 'load' });
+    for (const fr of page.frames().slice(1)) {
+      await fr.waitForFunction(() => window.__edla_ready === true, null, { timeout: 180_000 }).catch(() => {});
+    }
+    const ready = await Promise.all(page.frames().slice(1).map((fr) => fr.evaluate(() => window.__edla_ready === true)));
+    const embedFile = join(OUT, 'embed-example.png');
+    await page.screenshot({ path: embedFile, fullPage: true });
+    check(ready.length === 2 && ready.every(Boolean), 'embed example: both simulators running', `screenshot ${embedFile}`);
+    check(errs.length === 0, 'embed example: no console errors', errs.join(' | '));
+    await page.close();
+  } finally {
+    await cleanup();
+  }
+
+  // No WebGL, no WebGPU: a readable message instead of a blank canvas.
+  const { context: c2, cleanup: clean2 } = await launch(['--disable-webgl', '--disable-webgl2', '--disable-3d-apis']);
+  try {
+    const { page, info } = await open(c2, '?preset=fire-ii');
+    const file = join(OUT, 'no-webgl.png');
+    await page.screenshot({ path: file });
+    check(!info.ready && /WebGPU or WebGL2/.test(info.error), 'without WebGL/WebGPU: the page explains why', `screenshot ${file}`);
+  } finally {
+    await clean2();
+  }
+  writeFileSync(join(OUT, 'report.json'), JSON.stringify(report, null, 2));
+  console.log(`browser: ${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((e) => { console.error(e); process.exit(2); });
