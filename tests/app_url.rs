@@ -43,12 +43,12 @@ fn invalid_and_unknown_parameters_are_reported_and_ignored() {
     let n = s.notices.join("\n");
     for word in [
         "preset=\"voyager\"",
-        "speed_km_s",
+        "speed_km_s=\"abc\": not a number",
         "flight_path_deg = -95",
         "view=\"side\"",
         "warp: unknown parameter",
         "theme=\"\"",
-        "bank_deg",
+        "bank_deg = NaN: out of range",
         "t=\"-3\"",
         "embed=\"yes\"",
     ] {

@@ -107,7 +107,7 @@ pub fn state_from_query(query: &str) -> AppState {
             key => match Input::by_key(key) {
                 Some(i) => match v
                     .parse::<f64>()
-                    .map_err(|_| "not a number".to_string())
+                    .map_err(|_| format!("{key}={v:?}: not a number"))
                     .and_then(|x| i.spec().check(x))
                 {
                     Ok(x) => s.set_input(i, x),
