@@ -6,16 +6,11 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use edla::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
-use edla::sim::world::PlanetModel;
 
 fn render(c: &mut Criterion) {
     let sc = edla::sim::preset("fire-ii").unwrap().scenario();
     let traj = sc.run();
-    let extra: Vec<(String, edla::sim::Trajectory)> = PlanetModel::ALL
-        .into_iter()
-        .filter(|&m| m != sc.world.model)
-        .map(|m| (m.id().to_string(), sc.with_model(m).run()))
-        .collect();
+    let extra: Vec<(String, edla::sim::Trajectory)> = sc.model_variants();
     let refs: Vec<(String, &edla::sim::Trajectory)> =
         extra.iter().map(|(l, t)| (l.clone(), t)).collect();
     let fig = Figure::new(&traj, &refs, None, View::All, Theme::new(ThemeKind::Light));

@@ -13,7 +13,6 @@ use edla::render::globe::GlobeCallback;
 use edla::render::scene::GlobeScene;
 use edla::render::{Figure, Gpu, Image, OffscreenRenderer, Theme, ThemeKind, View};
 use edla::sim::preset;
-use edla::sim::world::PlanetModel;
 use glam::Vec2;
 
 const W: u32 = 800;
@@ -27,11 +26,7 @@ fn figure(id: &str, view: View, overlays: bool) -> Figure {
     let sc = preset(id).unwrap().scenario();
     let traj = sc.run();
     let extra: Vec<(String, edla::sim::Trajectory)> = if overlays {
-        PlanetModel::ALL
-            .into_iter()
-            .filter(|&m| m != sc.world.model)
-            .map(|m| (m.id().to_string(), sc.with_model(m).run()))
-            .collect()
+        sc.model_variants()
     } else {
         Vec::new()
     };

@@ -210,11 +210,7 @@ impl AppState {
                 }
                 self.current = sc.run();
                 self.variants = if self.show_models {
-                    PlanetModel::ALL
-                        .into_iter()
-                        .filter(|&m| m != sc.world.model)
-                        .map(|m| (m.id().to_string(), sc.with_model(m).run()))
-                        .collect()
+                    sc.model_variants()
                 } else {
                     Vec::new()
                 };

@@ -9,7 +9,6 @@ use super::{CliError, ScenarioSource};
 use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
 use crate::sim::Scenario;
 use crate::sim::trajectory::Trajectory;
-use crate::sim::world::PlanetModel;
 
 /// Largest image side accepted on the command line (px).
 const MAX_SIDE_PX: u32 = 8192;
@@ -134,11 +133,7 @@ pub fn run(a: &RenderArgs) -> Result<String, CliError> {
 fn overlays(sc: &Scenario, which: OverlayArg) -> Vec<(String, Trajectory)> {
     match which {
         OverlayArg::None => Vec::new(),
-        OverlayArg::Models => PlanetModel::ALL
-            .into_iter()
-            .filter(|&m| m != sc.world.model)
-            .map(|m| (m.id().to_string(), sc.with_model(m).run()))
-            .collect(),
+        OverlayArg::Models => sc.model_variants(),
     }
 }
 

@@ -190,6 +190,16 @@ impl Scenario {
         )
     }
 
+    /// The same scenario flown with each of the other forms of the equations, labelled with the
+    /// model's name (the overlays of the lecture notes' particular cases).
+    pub fn model_variants(&self) -> Vec<(String, Trajectory)> {
+        PlanetModel::ALL
+            .into_iter()
+            .filter(|&m| m != self.world.model)
+            .map(|m| (m.id().to_string(), self.with_model(m).run()))
+            .collect()
+    }
+
     /// The same scenario flown with another form of the equations (the notes' particular cases).
     pub fn with_model(&self, model: PlanetModel) -> Scenario {
         let mut s = self.clone();
