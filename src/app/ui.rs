@@ -24,9 +24,11 @@ pub trait Platform {
     fn render_png(&mut self, state: &AppState) -> Result<Vec<u8>, String>;
     /// Shows `query` in the address bar (web) so the page is a share link.
     fn set_query(&mut self, _query: &str) {}
-    /// Opens a file picker for a scenario file (web); the file arrives later through
-    /// [`Platform::take_import`].
-    fn pick_toml(&mut self) {}
+    /// Opens a file picker for a scenario file; the file arrives later through
+    /// [`Platform::take_import`]. An error says what to do instead.
+    fn pick_toml(&mut self) -> Result<(), String> {
+        Err("no file dialog here: drop a .toml scenario file on the window".into())
+    }
     /// A picked or dropped file's name and text, once it has arrived.
     fn take_import(&mut self) -> Option<(String, String)> {
         None
@@ -217,8 +219,9 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
             .button("Import…")
             .on_hover_text("Load a scenario file (TOML); you can also drop one on the window")
             .clicked()
+            && let Err(e) = platform.pick_toml()
         {
-            platform.pick_toml();
+            us.status = e;
         }
         if !us.status.is_empty() {
             ui.separator();

@@ -89,7 +89,7 @@ impl Platform for WebPlatform {
         }
     }
 
-    fn pick_toml(&mut self) {
+    fn pick_toml(&mut self) -> Result<(), String> {
         let imports = self.imports.clone();
         let pick = || -> Result<(), JsValue> {
             let input: web_sys::HtmlInputElement = window()
@@ -119,9 +119,7 @@ impl Platform for WebPlatform {
             input.click();
             Ok(())
         };
-        if let Err(e) = pick() {
-            log::error!("file picker: {e:?}");
-        }
+        pick().map_err(|e| format!("file picker: {e:?}"))
     }
 
     fn take_import(&mut self) -> Option<(String, String)> {
