@@ -1,19 +1,12 @@
 //! The `edla` binary end to end: summary, JSON and CSV outputs, presets, and one-line errors
 //! with a non-zero exit.
 
-use std::process::Command;
+mod common;
 
-fn edla(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_edla"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::cli::edla;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("edla-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::cli::tmp("cli-test", name)
 }
 
 #[test]

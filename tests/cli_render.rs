@@ -2,19 +2,12 @@
 
 #![cfg(feature = "render")]
 
-use std::process::Command;
+mod common;
 
-fn edla(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_edla"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::cli::edla;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("edla-cli-render-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::cli::tmp("cli-render", name)
 }
 
 fn png_size(path: &std::path::Path) -> (u32, u32) {

@@ -297,7 +297,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             .add(
                 egui::Slider::new(&mut v, s.min..=s.max)
                     .logarithmic(s.logarithmic)
-                    .max_decimals(3),
+                    .max_decimals(6),
             )
             .on_hover_text(s.help);
         // The slider carries the label for screen readers and keyboard users.

@@ -58,6 +58,8 @@ pub struct Figure {
     pub view: View,
     /// Colours.
     pub theme: Theme,
+    /// The planet's name (for the globe's caption).
+    pub planet_name: String,
     /// The camera was framed automatically: widen it for views narrower than they are tall.
     pub auto_framed: bool,
 }
@@ -143,6 +145,7 @@ impl Figure {
             view,
             theme,
             auto_framed: true,
+            planet_name: traj.world.planet.name.to_string(),
         }
     }
 
@@ -279,8 +282,7 @@ impl Figure {
         // Captions: planet, exaggeration, legend of the lines.
         let caption = format!(
             "{} · trajectory altitude ×{} · ground track on the surface · grid every 30°",
-            self.scene_planet_name(),
-            self.scene.altitude_exaggeration
+            self.planet_name, self.scene.altitude_exaggeration
         );
         let galley = painter.layout_no_wrap(caption, font, theme.text);
         let r = Rect::from_min_size(
@@ -289,10 +291,6 @@ impl Figure {
         );
         painter.rect_filled(r.expand(3.0), 3.0, theme.label_bg);
         painter.galley(r.min, galley, theme.text);
-    }
-
-    fn scene_planet_name(&self) -> &str {
-        self.summary.split(" · ").next().unwrap_or("")
     }
 }
 

@@ -2,5 +2,6 @@
 
 #![allow(dead_code)]
 
+pub mod cli;
 #[cfg(feature = "render")]
 pub mod snapshot;
