@@ -6,7 +6,7 @@
 #     mesa-vulkan-drivers + libvulkan1) and llvmpipe through EGL (libegl1, libegl-mesa0,
 #     libgl1-mesa-dri);
 #   - for the browser build and its test: chromium (headless, WebGL2 through SwiftShader),
-#     binaryen (wasm-opt), nodejs and npm (playwright-core drives chromium). web/build.sh adds
+#     nodejs and npm (playwright-core drives chromium). web/build.sh adds
 #     the wasm32 target and wasm-bindgen-cli itself;
 #   - for the native window's check (scripts/native_window.sh): Xvfb, xdotool and ImageMagick.
 set -euo pipefail
@@ -20,7 +20,7 @@ if ! have cargo; then
 fi
 rustup component add clippy rustfmt >/dev/null 2>&1 || true
 
-apt_packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri chromium binaryen xvfb xdotool imagemagick)
+apt_packages=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri chromium xvfb xdotool imagemagick)
 command -v node >/dev/null 2>&1 || apt_packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || apt_packages+=(npm)
 missing=()

@@ -130,8 +130,14 @@ fn the_share_link_waits_for_a_drag_to_settle() {
     };
     set(&mut h, -14.0);
     assert!(
+        !h.state().p.query.contains("flight_path_deg=-14"),
+        "not in the frame that re-simulates: {}",
+        h.state().p.query
+    );
+    h.step();
+    assert!(
         h.state().p.query.contains("flight_path_deg=-14"),
-        "the first change is written at once: {}",
+        "the first change is written on the next frame: {}",
         h.state().p.query
     );
     for v in [-14.5, -15.0, -15.5] {

@@ -58,7 +58,7 @@ pub struct UiState {
     last_query: String,
     /// When it was written (egui's input time, s); `None` before the first write.
     last_query_time_s: Option<f64>,
-    /// The query waiting to be written, and since when it has not changed (s).
+    /// The query waiting to be written, and when it is due (egui's input time, s).
     pending_query: Option<(String, f64)>,
 }
 
@@ -140,10 +140,11 @@ pub fn app_ui(
     write_query(ui, st, us, platform);
 }
 
-/// Keeps the address bar (the share link) on the state. The first change after a quiet
-/// [`QUERY_SETTLE_S`] is written at once (a click, a key press, the start of a drag); a change
-/// that follows closely waits until the state has stayed the same that long (on a frame asked
-/// for then), so a slider's drag writes the address bar when it starts and when it stops.
+/// Keeps the address bar (the share link) on the state. A change is written on the next
+/// frame, not in the frame that re-simulates (a history update costs milliseconds in
+/// Chromium): at once after a quiet [`QUERY_SETTLE_S`] (a click, a key press, the start of a
+/// drag), otherwise once the state has stayed the same that long (on a frame asked for then),
+/// so a slider's drag writes the address bar when it starts and when it stops.
 fn write_query(ui: &egui::Ui, st: &AppState, us: &mut UiState, platform: &mut dyn Platform) {
     let q = query_of(st);
     if q == us.last_query {
@@ -151,23 +152,26 @@ fn write_query(ui: &egui::Ui, st: &AppState, us: &mut UiState, platform: &mut dy
         return;
     }
     let now = ui.ctx().input(|i| i.time);
-    let quiet = us.pending_query.is_none()
-        && us
-            .last_query_time_s
-            .is_none_or(|t| now - t >= QUERY_SETTLE_S);
-    let since = match &us.pending_query {
-        Some((p, t)) if *p == q => *t,
-        _ => now,
+    let due_s = match &us.pending_query {
+        Some((p, due_s)) if *p == q => *due_s,
+        _ => {
+            let quiet = us.pending_query.is_none()
+                && us
+                    .last_query_time_s
+                    .is_none_or(|t| now - t >= QUERY_SETTLE_S);
+            let due_s = if quiet { now } else { now + QUERY_SETTLE_S };
+            us.pending_query = Some((q, due_s));
+            ui.ctx().request_repaint_after_secs((due_s - now) as f32);
+            return;
+        }
     };
-    if quiet || now - since >= QUERY_SETTLE_S {
+    if now >= due_s {
         platform.set_query(&q);
         us.last_query = q;
         us.last_query_time_s = Some(now);
         us.pending_query = None;
     } else {
-        us.pending_query = Some((q, since));
-        ui.ctx()
-            .request_repaint_after_secs((QUERY_SETTLE_S - (now - since)) as f32);
+        ui.ctx().request_repaint_after_secs((due_s - now) as f32);
     }
 }
 

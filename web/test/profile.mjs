@@ -3,7 +3,7 @@
 // frame CPU and re-simulation times; with PROFILE=1 it also records V8's sampling profile and
 // prints the heaviest functions by inclusive time under the app's frame.
 //
-//   bash web/build.sh            # SKIP_WASM_OPT=1 keeps the function names for PROFILE=1
+//   KEEP_NAMES=1 bash web/build.sh   # keeps the function names for PROFILE=1
 //   bash web/serve.sh 8765 &
 //   cd web/test && node profile.mjs '?preset=stardust&view=all&theory=1'    [PROFILE=1]
 //
