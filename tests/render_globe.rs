@@ -131,6 +131,36 @@ fn snapshot_zoomed_earth_trajectory_coloured_by_heat_flux() {
     assert_snapshot("globe-earth-heat-flux", &r.render(&g, &fig).unwrap());
 }
 
+/// The follow camera, 0.1 planet radii behind FIRE II over the Bahamas: close enough that the
+/// 1:50m coastlines (not the 1:110m ones of the far views) are drawn, so Cuba, Andros and the
+/// Exumas keep their shape.
+#[test]
+fn snapshot_follow_camera_over_the_bahamas() {
+    use edla::render::FigureOptions;
+    use edla::render::camera_control::CameraPreset;
+    let g = gpu();
+    let traj = preset("fire-ii").unwrap().scenario().run();
+    let options = FigureOptions {
+        camera: CameraPreset::Follow,
+        ..Default::default()
+    };
+    let fig = Figure::with_options(
+        &traj,
+        &[],
+        Some(traj.summary.final_sample.t_s),
+        View::Globe,
+        Theme::new(ThemeKind::Light),
+        &options,
+    );
+    assert!(
+        fig.camera.eye().length() < 1.2,
+        "a close view: {:?}",
+        fig.camera
+    );
+    let mut r = OffscreenRenderer::new(&g, 640, 400, 4).unwrap();
+    assert_snapshot("globe-earth-follow", &r.render(&g, &fig).unwrap());
+}
+
 /// The limb is one scale height thick, exaggerated like the trajectory: its outer radius is
 /// 1 + k·H/R (Earth's exponential H = 7.2 km over R = 6378.137 km), and an airless body has
 /// none.

@@ -1,10 +1,13 @@
 #!/usr/bin/env node
-// Generate data/coastline/land-110m.txt from world-atlas@2 (land-110m.json).
+// Generate data/coastline/land-110m.txt from world-atlas@2 (land-110m.json), or with the
+// argument 50m the 1:50m outlines (land-50m.json) that scripts/pack_coastline.py packs into
+// data/coastline/land-50m.bin.
 //
 // Setup (scratch folder, outside the repository):
 //   mkdir -p /tmp/data-work/js && cd /tmp/data-work/js
 //   npm init -y && npm install world-atlas@2.0.2 topojson-client@3.1.0
 //   node /path/to/data/scripts/gen_coastline.js > /path/to/data/coastline/land-110m.txt
+//   node /path/to/data/scripts/gen_coastline.js 50m > /tmp/land-50m.txt
 //   (run from /tmp/data-work/js: packages are resolved from the current directory)
 //
 // Output format (plain text, '#' comment lines at the top):
@@ -26,7 +29,9 @@ const topojson = req("topojson-client");
 
 const pkgDir = path.dirname(req.resolve("world-atlas/package.json"));
 const pkg = req(path.join(pkgDir, "package.json"));
-const topo = req(path.join(pkgDir, "land-110m.json"));
+const scale = process.argv[2] || "110m";
+if (scale !== "110m" && scale !== "50m") throw new Error("scale: 110m or 50m, not " + scale);
+const topo = req(path.join(pkgDir, "land-" + scale + ".json"));
 const tcVersion = req("topojson-client/package.json").version;
 
 const geo = topojson.feature(topo, topo.objects.land);
@@ -70,8 +75,8 @@ for (const poly of polygons) {
 }
 
 const header = [
-  "# Land outlines, Natural Earth 1:110m land (public domain), via world-atlas " +
-    pkg.version + " land-110m.json (ISC), decoded with topojson-client " + tcVersion + ".",
+  "# Land outlines, Natural Earth 1:" + scale + " land (public domain), via world-atlas " +
+    pkg.version + " land-" + scale + ".json (ISC), decoded with topojson-client " + tcVersion + ".",
   "# Format: 'ring N' (exterior) or 'hole N' (interior ring of the preceding exterior), then N lines 'lon lat' in degrees.",
   "# " + nRings + " rings, " + nHoles + " holes, " + nPts + " points.",
 ];

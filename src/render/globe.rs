@@ -14,8 +14,8 @@ use std::collections::HashMap;
 
 use super::camera::OrbitCamera;
 use super::globe_gpu::{
-    SegmentInstance, ViewBuffers, coastline_segments, map_texture, sampler_entry, texture_entry,
-    uv_sphere,
+    CoastlineRanges, SegmentInstance, ViewBuffers, coastline_segments, map_texture, sampler_entry,
+    texture_entry, uv_sphere,
 };
 use super::imagery::{self, Imagery};
 use super::land::{earth_rings, land_mask};
@@ -80,9 +80,11 @@ pub struct GlobeResources {
     sphere_index_count: u32,
     /// Each globe drawn in a frame (the main view, the inset) has its own uniforms and lines.
     views: HashMap<u32, ViewBuffers>,
-    /// Earth's coastlines as segments just above the ground (uploaded once).
+    /// Earth's coastlines as segments just above the ground (uploaded once): the 1:110m ones,
+    /// then the 1:50m ones.
     coastlines: wgpu::Buffer,
-    coastline_count: u32,
+    /// Where each detail's segments are in `coastlines`.
+    coastline_ranges: CoastlineRanges,
 }
 
 impl GlobeResources {
@@ -275,7 +277,7 @@ impl GlobeResources {
             contents: bytemuck::cast_slice(&indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let coast = coastline_segments();
+        let (coast, coastline_ranges) = coastline_segments();
         let coastlines = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("coastlines"),
             contents: bytemuck::cast_slice(&coast),
@@ -283,7 +285,7 @@ impl GlobeResources {
         });
         Self {
             coastlines,
-            coastline_count: coast.len() as u32,
+            coastline_ranges,
             sphere_pipeline,
             line_pipeline,
             sphere_layout,
@@ -520,8 +522,12 @@ impl egui_wgpu::CallbackTrait for GlobeCallback {
         let surface = res.surface_for(device, queue, &self.scene.planet_id);
         let uniforms = self.uniforms(surface);
         let segs = self.segments(surface);
+        let coastlines = (self.scene.planet_id == "earth").then(|| {
+            res.coastline_ranges
+                .for_eye_radius(self.camera.eye().length())
+        });
         let v = res.view_mut(device, self.view_id);
-        v.coastlines = self.scene.planet_id == "earth";
+        v.coastlines = coastlines;
         queue.write_buffer(&v.uniforms, 0, bytemuck::bytes_of(&uniforms));
         v.write_segments(device, queue, bytemuck::cast_slice(&segs), segs.len());
         Vec::new()
@@ -546,9 +552,11 @@ impl egui_wgpu::CallbackTrait for GlobeCallback {
         pass.draw_indexed(0..res.sphere_index_count, 0, 0..1);
         pass.set_pipeline(&res.line_pipeline);
         pass.set_bind_group(0, &v.line_bind_group, &[]);
-        if v.coastlines && res.coastline_count > 0 {
-            pass.set_vertex_buffer(0, res.coastlines.slice(..));
-            pass.draw(0..6, 0..res.coastline_count);
+        if let Some(range) = v.coastlines.clone().filter(|r| !r.is_empty()) {
+            let size = std::mem::size_of::<SegmentInstance>() as u64;
+            let bytes = u64::from(range.start) * size..u64::from(range.end) * size;
+            pass.set_vertex_buffer(0, res.coastlines.slice(bytes));
+            pass.draw(0..6, 0..range.len() as u32);
         }
         if v.segment_count > 0 {
             pass.set_vertex_buffer(0, v.segments.slice(..));
