@@ -19,6 +19,7 @@ pub mod montecarlo_view;
 pub mod offscreen;
 pub mod path_colour;
 pub mod plot_draw;
+pub mod plot_layout;
 pub mod plot_marks;
 pub mod plots;
 pub mod scene;

@@ -4,9 +4,10 @@
 
 use egui_plot::{
     AxisHints, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text,
-    VLine,
+    VLine, uniform_grid_spacer,
 };
 
+use super::plot_layout;
 use super::plot_marks::{draw_bands, draw_events};
 use super::plots::{CurveStyle, PlotKind, PlotSpec, log_tick};
 use super::theme::Theme;
@@ -39,39 +40,23 @@ pub fn show_plot(
         if let Some(n) = &spec.note {
             ui.label(egui::RichText::new(n).small().color(theme.text));
         }
-        let mut plot = Plot::new(id)
-            .width(size.x)
-            .height((size.y - title_h).max(40.0));
-        if spec.legend {
-            plot = plot.legend(
-                Legend::default()
-                    .position(spec.kind.legend_corner())
-                    .background_alpha(0.85),
-            );
-        }
-        let mut y_axis = AxisHints::new_y().label(yl).label_spacing(20.0..=30.0);
-        if spec.kind == PlotKind::Terms {
-            // The values are log₁₀: label the ticks with the accelerations themselves.
-            y_axis = y_axis.formatter(|m, _| format!("1e{}", m.value.round()));
-        } else if spec.kind == PlotKind::DescentRate {
-            y_axis = y_axis.formatter(|m, _| log_tick(m.value, ""));
-        }
-        let mut x_axis = AxisHints::new_x().label(xl).label_spacing(22.0..=32.0);
-        if spec.kind == PlotKind::DeltaVBudget {
-            // The bars are named beside their values; the rows need no ticks.
-            y_axis = AxisHints::new_y().formatter(|_, _| String::new());
-            plot = plot.y_grid_spacer(super::waterfall::bar_ticks);
-        }
-        if spec.log_time && spec.kind.time_axis() {
-            x_axis = x_axis.formatter(|m, _| log_tick(m.value, ""));
-        }
         let curve_points = spec.curve_points();
-        let y_range = curve_points
-            .iter()
-            .flatten()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
-                (a.min(q[1]), b.max(q[1]))
-            });
+        let fold_range = |axis: usize| {
+            curve_points
+                .iter()
+                .flatten()
+                .map(|q| q[axis])
+                .chain(spec.markers.iter().map(|m| m.at[axis]))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                })
+        };
+        let y_range = fold_range(1);
+        let x_range = fold_range(0);
+        let plot_h = (size.y - title_h).max(40.0);
+        let mut plot = Plot::new(id).width(size.x).height(plot_h);
+        // What the y axis includes beyond the data (0, room for the peaks' labels).
+        let mut y_includes: Vec<f64> = Vec::new();
         if spec.kind == PlotKind::DeltaVBudget {
             if let Some(b) = &spec.budget {
                 plot = plot
@@ -89,14 +74,105 @@ pub fn show_plot(
         } else if !spec.kind.log_y() && spec.kind != PlotKind::Nondimensional {
             // Room above the highest curve for the peak markers' labels on the ascent's plots.
             if spec.kind.ascent_headroom() && y_range.1 > 0.0 {
-                plot = plot.include_y(1.2 * y_range.1);
+                y_includes.push(1.2 * y_range.1);
             }
-            plot = plot.include_y(0.0);
+            y_includes.push(0.0);
             // A quantity that is zero throughout (no radiative relation for the gas, a slow
             // entry) gets a readable 0–1 axis rather than one scaled to rounding.
             if y_range.1 <= 0.0 {
-                plot = plot.include_y(1.0);
+                y_includes.push(1.0);
             }
+        }
+        let y_data = y_includes
+            .iter()
+            .fold(y_range, |(a, b), &v| (a.min(v), b.max(v)));
+
+        // Axes wide enough for their labels: the y axis takes its widest tick label (egui_plot
+        // sizes it from the last frame's, which cuts the first digit off when labels grow),
+        // the x axis spaces its labels a label's width apart.
+        let body_h = ui.text_style_height(&egui::TextStyle::Body);
+        let (y_log, y_exp) = (
+            spec.kind == PlotKind::DescentRate,
+            spec.kind == PlotKind::Terms,
+        );
+        let y_label_w = plot_layout::widest_px(
+            ui,
+            &plot_layout::end_labels(y_data.0, y_data.1, y_log, y_exp),
+        );
+        let x_log = spec.log_time && spec.kind.time_axis();
+        let x_label_w = plot_layout::widest_px(
+            ui,
+            &plot_layout::end_labels(x_range.0, x_range.1, x_log, false),
+        );
+        let y_axis_w = y_label_w + 8.0 + 1.25 * body_h;
+        let mut y_axis = AxisHints::new_y()
+            .label(yl)
+            .label_spacing(20.0..=30.0)
+            .min_thickness(y_axis_w)
+            .formatter(plot_layout::linear_tick);
+        if spec.kind == PlotKind::Terms {
+            // The values are log₁₀: label the ticks with the accelerations themselves.
+            y_axis = y_axis.formatter(|m, _| format!("1e{}", m.value.round()));
+        } else if spec.kind == PlotKind::DescentRate {
+            y_axis = y_axis.formatter(|m, _| log_tick(m.value, ""));
+        }
+        let x_spacing = (x_label_w + 12.0).max(22.0);
+        let mut x_axis = AxisHints::new_x()
+            .label(xl)
+            .label_spacing(x_spacing..=x_spacing + 10.0)
+            .formatter(plot_layout::linear_tick);
+        if spec.kind == PlotKind::DeltaVBudget {
+            // The bars are named beside their values; the rows need no ticks.
+            y_axis = AxisHints::new_y().formatter(|_, _| String::new());
+            plot = plot.y_grid_spacer(super::waterfall::bar_ticks);
+        }
+        if x_log {
+            x_axis = x_axis.formatter(|m, _| log_tick(m.value, ""));
+        } else {
+            plot = plot.x_grid_spacer(uniform_grid_spacer(|g| {
+                plot_layout::nice_steps(g.base_step_size)
+            }));
+        }
+        if !spec.kind.log_y() && spec.kind != PlotKind::DeltaVBudget {
+            plot = plot.y_grid_spacer(uniform_grid_spacer(|g| {
+                plot_layout::nice_steps(g.base_step_size)
+            }));
+        }
+
+        if spec.legend {
+            let mut corner = spec.kind.legend_corner();
+            if spec.mc.is_none() && spec.kind != PlotKind::DeltaVBudget && x_range.0 < x_range.1 {
+                // The legend's box: one row per named curve (egui_plot's legend frame).
+                let mut names: Vec<String> = Vec::new();
+                for c in &spec.curves {
+                    if !c.label.is_empty() && !names.contains(&c.label) {
+                        names.push(c.label.clone());
+                    }
+                }
+                let box_w = plot_layout::widest_px(ui, &names) + body_h + 28.0;
+                let box_h = names.len() as f32 * (body_h + 4.0) + 18.0;
+                let area_w = (size.x - y_axis_w).max(40.0);
+                let area_h = (plot_h - 2.25 * body_h).max(30.0);
+                let points: Vec<[f64; 2]> = curve_points
+                    .iter()
+                    .flatten()
+                    .copied()
+                    .chain(spec.markers.iter().map(|m| m.at))
+                    .collect();
+                let placed = plot_layout::place_legend(
+                    &points,
+                    x_range,
+                    y_data,
+                    [f64::from(box_w / area_w), f64::from(box_h / area_h)],
+                    corner,
+                );
+                corner = placed.corner;
+                y_includes.extend(placed.include_y);
+            }
+            plot = plot.legend(Legend::default().position(corner).background_alpha(0.85));
+        }
+        for v in y_includes {
+            plot = plot.include_y(v);
         }
         plot
             // Tick labels fade in between the spacing bounds: keep them fully opaque.
