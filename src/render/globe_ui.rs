@@ -252,7 +252,13 @@ impl Figure {
         };
         let planet = CameraPreset::Planet.camera(&[looked_at.normalize_or_zero()], None);
         let painter = ui.painter_at(rect);
-        painter.rect_filled(inset.expand(2.0), 4.0, self.theme.label_bg);
+        // The frame reaches below the inset for its label (the globe covers what is drawn on it).
+        let label_h = 13.0;
+        let frame = Rect::from_min_max(
+            inset.min - Vec2::splat(2.0),
+            inset.max + Vec2::new(2.0, label_h),
+        );
+        painter.rect_filled(frame, 4.0, self.theme.label_bg);
         painter.rect_filled(inset, 3.0, self.theme.space);
         let ppp = ui.ctx().pixels_per_point();
         painter.add(egui_wgpu::Callback::new_paint_callback(
@@ -278,8 +284,8 @@ impl Figure {
             );
         }
         painter.text(
-            inset.left_bottom() + Vec2::new(4.0, -3.0),
-            egui::Align2::LEFT_BOTTOM,
+            inset.center_bottom() + Vec2::new(0.0, 1.0),
+            egui::Align2::CENTER_TOP,
             "you are here",
             FontId::proportional(10.0),
             self.theme.text,

@@ -141,35 +141,59 @@ pub fn show_plot(
 
         if spec.legend {
             let mut corner = spec.kind.legend_corner();
+            let mut in_plot = true;
             if spec.mc.is_none() && spec.kind != PlotKind::DeltaVBudget && x_range.0 < x_range.1 {
                 // The legend's box: one row per named curve (egui_plot's legend frame).
-                let mut names: Vec<String> = Vec::new();
-                for c in &spec.curves {
-                    if !c.label.is_empty() && !names.contains(&c.label) {
-                        names.push(c.label.clone());
+                let mut named: Vec<(String, egui::Color32)> = Vec::new();
+                for (i, c) in spec.curves.iter().enumerate() {
+                    if !c.label.is_empty() && !named.iter().any(|(n, _)| *n == c.label) {
+                        let colour = c
+                            .color
+                            .unwrap_or(theme.curves[i.min(theme.curves.len() - 1)]);
+                        named.push((c.label.clone(), colour));
                     }
                 }
+                let names: Vec<String> = named.iter().map(|(n, _)| n.clone()).collect();
                 let box_w = plot_layout::widest_px(ui, &names) + body_h + 28.0;
                 let box_h = names.len() as f32 * (body_h + 4.0) + 18.0;
                 let area_w = (size.x - y_axis_w).max(40.0);
                 let area_h = (plot_h - 2.25 * body_h).max(30.0);
-                let points: Vec<[f64; 2]> = curve_points
-                    .iter()
-                    .flatten()
-                    .copied()
-                    .chain(spec.markers.iter().map(|m| m.at))
-                    .collect();
-                let placed = plot_layout::place_legend(
-                    &points,
-                    x_range,
-                    y_data,
-                    [f64::from(box_w / area_w), f64::from(box_h / area_h)],
-                    corner,
-                );
-                corner = placed.corner;
-                y_includes.extend(placed.include_y);
+                let fraction = [f64::from(box_w / area_w), f64::from(box_h / area_h)];
+                if !plot_layout::legend_fits_inside(fraction) {
+                    // A short or narrow plot: the legend goes above it, on a line of its own.
+                    let row_h = ui
+                        .horizontal_wrapped(|ui| {
+                            for (name, colour) in &named {
+                                let (dot, _) = ui.allocate_exact_size(
+                                    egui::vec2(body_h * 0.7, body_h),
+                                    egui::Sense::hover(),
+                                );
+                                ui.painter()
+                                    .circle_filled(dot.center(), body_h * 0.3, *colour);
+                                ui.label(egui::RichText::new(name).small().color(theme.text));
+                            }
+                        })
+                        .response
+                        .rect
+                        .height();
+                    plot = plot.height((plot_h - row_h - ui.spacing().item_spacing.y).max(40.0));
+                    in_plot = false;
+                } else {
+                    let points: Vec<[f64; 2]> = curve_points
+                        .iter()
+                        .flatten()
+                        .copied()
+                        .chain(spec.markers.iter().map(|m| m.at))
+                        .collect();
+                    let placed =
+                        plot_layout::place_legend(&points, x_range, y_data, fraction, corner);
+                    corner = placed.corner;
+                    y_includes.extend(placed.include_y);
+                }
             }
-            plot = plot.legend(Legend::default().position(corner).background_alpha(0.85));
+            if in_plot {
+                plot = plot.legend(Legend::default().position(corner).background_alpha(0.85));
+            }
         }
         for v in y_includes {
             plot = plot.include_y(v);

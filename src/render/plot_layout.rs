@@ -26,6 +26,13 @@ pub struct LegendPlacement {
     pub include_y: Option<f64>,
 }
 
+/// Whether a legend of `box_fraction` (its width and height as fractions of the plot area) can
+/// sit inside the plot: at most 40 % of its height and 60 % of its width, so that the data
+/// keep most of the plot when room must be made for it. A larger one goes beside the plot.
+pub fn legend_fits_inside(box_fraction: [f64; 2]) -> bool {
+    box_fraction[1] <= 0.4 && box_fraction[0] <= 0.6
+}
+
 /// The plotted range `[lo, hi]` of data spanning `lo..hi`, with the auto-bounds margin.
 pub fn with_margin(lo: f64, hi: f64) -> (f64, f64) {
     let span = (hi - lo).max(f64::EPSILON);
