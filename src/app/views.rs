@@ -70,7 +70,8 @@ fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
     if r.double_clicked() {
         st.camera_follows = true;
         st.rebuild_figure();
-    } else if r.dragged() {
+    } else if r.dragged() && ui.ctx().input(|i| i.multi_touch().is_none()) {
+        // One finger or the mouse turns the planet; two fingers pinch (below), not turn.
         let d = r.drag_delta();
         let cam = st.camera_mut();
         // The ground under the pointer follows it: radians per pixel from the eye's altitude

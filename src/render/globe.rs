@@ -13,9 +13,9 @@ use wgpu::util::DeviceExt as _;
 use std::collections::HashMap;
 
 use super::camera::OrbitCamera;
+use super::coastlines::Coastlines;
 use super::globe_gpu::{
-    CoastlineRanges, SegmentInstance, ViewBuffers, coastline_segments, map_texture, sampler_entry,
-    texture_entry, uv_sphere,
+    SegmentInstance, ViewBuffers, map_texture, sampler_entry, texture_entry, uv_sphere,
 };
 use super::imagery::{self, Imagery};
 use super::land::{earth_rings, land_mask};
@@ -81,10 +81,10 @@ pub struct GlobeResources {
     /// Each globe drawn in a frame (the main view, the inset) has its own uniforms and lines.
     views: HashMap<u32, ViewBuffers>,
     /// Earth's coastlines as segments just above the ground (uploaded once): the 1:110m ones,
-    /// then the 1:50m ones.
+    /// then the 1:50m ones cell by cell.
     coastlines: wgpu::Buffer,
-    /// Where each detail's segments are in `coastlines`.
-    coastline_ranges: CoastlineRanges,
+    /// Where each detail's and each cell's segments are in `coastlines`.
+    coastline_cells: Coastlines,
 }
 
 impl GlobeResources {
@@ -277,15 +277,19 @@ impl GlobeResources {
             contents: bytemuck::cast_slice(&indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let (coast, coastline_ranges) = coastline_segments();
+        let mut coastline_cells = Coastlines::build();
         let coastlines = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("coastlines"),
-            contents: bytemuck::cast_slice(&coast),
+            contents: bytemuck::cast_slice(&coastline_cells.segments),
             usage: wgpu::BufferUsages::VERTEX,
         });
         Self {
             coastlines,
-            coastline_ranges,
+            coastline_cells: {
+                // Uploaded: only the ranges are needed from here on.
+                coastline_cells.segments = Vec::new();
+                coastline_cells
+            },
             sphere_pipeline,
             line_pipeline,
             sphere_layout,
@@ -522,10 +526,12 @@ impl egui_wgpu::CallbackTrait for GlobeCallback {
         let surface = res.surface_for(device, queue, &self.scene.planet_id);
         let uniforms = self.uniforms(surface);
         let segs = self.segments(surface);
-        let coastlines = (self.scene.planet_id == "earth").then(|| {
-            res.coastline_ranges
-                .for_eye_radius(self.camera.eye().length())
-        });
+        let coastlines = if self.scene.planet_id == "earth" {
+            let aspect = self.viewport_px[0] / self.viewport_px[1].max(1.0);
+            res.coastline_cells.visible(&self.camera, aspect)
+        } else {
+            Vec::new()
+        };
         let v = res.view_mut(device, self.view_id);
         v.coastlines = coastlines;
         queue.write_buffer(&v.uniforms, 0, bytemuck::bytes_of(&uniforms));
@@ -552,8 +558,8 @@ impl egui_wgpu::CallbackTrait for GlobeCallback {
         pass.draw_indexed(0..res.sphere_index_count, 0, 0..1);
         pass.set_pipeline(&res.line_pipeline);
         pass.set_bind_group(0, &v.line_bind_group, &[]);
-        if let Some(range) = v.coastlines.clone().filter(|r| !r.is_empty()) {
-            let size = std::mem::size_of::<SegmentInstance>() as u64;
+        let size = std::mem::size_of::<SegmentInstance>() as u64;
+        for range in v.coastlines.iter().filter(|r| !r.is_empty()) {
             let bytes = u64::from(range.start) * size..u64::from(range.end) * size;
             pass.set_vertex_buffer(0, res.coastlines.slice(bytes));
             pass.draw(0..6, 0..range.len() as u32);

@@ -5,14 +5,12 @@
 use wgpu::util::DeviceExt as _;
 
 use bytemuck::{Pod, Zeroable};
-use glam::Vec3;
 
 use super::imagery::PlanetImage;
-use super::land::{Ring, earth_coastline_rings, earth_rings};
 
 /// One polyline segment (an instance of `lines.wgsl`): 44 bytes, attributes packed in order.
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct SegmentInstance {
     pub(crate) p0: [f32; 3],
     pub(crate) width_px: f32,
@@ -28,8 +26,8 @@ pub(crate) struct ViewBuffers {
     pub(crate) line_bind_group: wgpu::BindGroup,
     pub(crate) segments: wgpu::Buffer,
     pub(crate) segment_count: u32,
-    /// Which of Earth's coastline segments this view draws (`None`: none).
-    pub(crate) coastlines: Option<std::ops::Range<u32>>,
+    /// Which of Earth's coastline segments this view draws (ranges of segment indices).
+    pub(crate) coastlines: Vec<std::ops::Range<u32>>,
     segment_capacity: usize,
     segment_size: u64,
     /// The map generation the sphere bind group was made for (`u64::MAX`: none yet).
@@ -67,7 +65,7 @@ impl ViewBuffers {
             sphere_bind_group,
             line_bind_group,
             segment_count: 0,
-            coastlines: None,
+            coastlines: Vec::new(),
             segment_capacity,
             segment_size,
             map_generation: u64::MAX,
@@ -246,80 +244,5 @@ pub(crate) fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
         visibility: wgpu::ShaderStages::FRAGMENT,
         ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
         count: None,
-    }
-}
-
-/// Radius of the coastlines (planet radii; 2.5 km on Earth): above the sphere mesh's faces,
-/// below the ground track.
-const COASTLINE_RHO: f32 = 1.0004;
-/// The coastlines' colour (linear RGBA): a pale, half-transparent line that reads over the
-/// map's dark oceans and bright deserts and over the plain globe.
-const COASTLINE_RGBA: [f32; 4] = [0.85, 0.85, 0.8, 0.55];
-
-/// Below this eye distance from the planet's centre (planet radii) a view draws the 1:50m
-/// coastlines (segments of 10–20 km, sharp at the closest camera); above it the 1:110m ones,
-/// whose 50–100 km segments are a few pixels long on a whole-planet view and cost a tenth of
-/// the 60 000 fine segments on the software rasterizer.
-pub(crate) const FINE_COASTLINE_BELOW_EYE_RADIUS: f32 = 2.0;
-
-/// Where the coarse (1:110m) and the fine (1:50m) coastlines are in the coastline buffer
-/// (segment indices).
-#[derive(Debug, Clone)]
-pub(crate) struct CoastlineRanges {
-    coarse: std::ops::Range<u32>,
-    fine: std::ops::Range<u32>,
-}
-
-impl CoastlineRanges {
-    /// The coastlines a view whose eye is `eye_radius` planet radii from the centre draws.
-    pub(crate) fn for_eye_radius(&self, eye_radius: f32) -> std::ops::Range<u32> {
-        if eye_radius < FINE_COASTLINE_BELOW_EYE_RADIUS {
-            self.fine.clone()
-        } else {
-            self.coarse.clone()
-        }
-    }
-}
-
-/// Earth's coastlines as line segments: the vendored Natural Earth 1:110m outlines, then the
-/// 1:50m ones, and where each is.
-pub(crate) fn coastline_segments() -> (Vec<SegmentInstance>, CoastlineRanges) {
-    let mut out = Vec::new();
-    push_ring_segments(&earth_rings(), &mut out);
-    let coarse_end = out.len() as u32;
-    push_ring_segments(&earth_coastline_rings(), &mut out);
-    let ranges = CoastlineRanges {
-        coarse: 0..coarse_end,
-        fine: coarse_end..out.len() as u32,
-    };
-    (out, ranges)
-}
-
-/// Appends the rings' edges as segments (all but the long closing edges along a pole or the
-/// antimeridian, which are not coasts).
-fn push_ring_segments(rings: &[Ring], out: &mut Vec<SegmentInstance>) {
-    for ring in rings {
-        let pts: Vec<Vec3> = ring
-            .points
-            .iter()
-            .map(|&(lon, lat)| {
-                super::camera::lat_lon_to_world(
-                    (lat as f32).to_radians(),
-                    (lon as f32).to_radians(),
-                    COASTLINE_RHO,
-                )
-            })
-            .collect();
-        for (i, p) in pts.iter().enumerate() {
-            let q = pts[(i + 1) % pts.len()];
-            if p.distance(q) < 0.05 {
-                out.push(SegmentInstance {
-                    p0: (*p).into(),
-                    width_px: 1.0,
-                    p1: q.into(),
-                    color: COASTLINE_RGBA,
-                });
-            }
-        }
     }
 }

@@ -68,10 +68,10 @@ function diffFraction(a, b, [x0, y0, x1, y1]) {
   return d / n;
 }
 
-async function launch(extra = []) {
+async function launch(extra = [], base = ARGS) {
   const dir = mkdtempSync(join(tmpdir(), 'edla-chromium-'));
   const context = await chromium.launchPersistentContext(dir, {
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args: [...ARGS, ...extra],
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args: [...base, ...extra],
     viewport: VIEWPORT, deviceScaleFactor: 1,
   });
   return { context, cleanup: async () => { await context.close(); rmSync(dir, { recursive: true, force: true }); } };
@@ -87,7 +87,7 @@ async function open(context, path) {
   await page.waitForFunction(() => window.__edla_ready === true || getComputedStyle(document.getElementById('error')).display === 'block', null, { timeout: 180_000 });
   const info = await page.evaluate(() => ({
     ready: window.__edla_ready === true, error: document.getElementById('error').textContent,
-    backend: window.__edla_backend, adapter: window.__edla_adapter, first: window.__edla_first_frame_ms,
+    backend: window.__edla_backend, adapter: window.__edla_adapter, graphics: window.__edla_graphics, first: window.__edla_first_frame_ms,
     wasm: window.__edla_t?.wasm_ready, search: location.search,
   }));
   return { page, errors, info };
@@ -130,6 +130,7 @@ async function main() {
       const q = `?preset=fire-ii&flight_path_deg=${gamma}&view=plots`;
       const { page, errors, info } = await open(context, q);
       check(info.ready, `${q}: first frame painted`, info.ready ? `${info.backend}, ${info.adapter}` : info.error);
+      if (gamma === -8) check(/^WebGL2 · /.test(info.graphics || ''), 'no WebGPU offered (--disable-gpu): WebGL2, and the about box says so', info.graphics);
       const file = join(OUT, `fire-ii-gamma${gamma}.png`);
       const img = PNG.sync.read(await page.screenshot({ path: file }));
       console.log(`     screenshot: ${file}`);
@@ -372,6 +373,34 @@ async function main() {
       await page.close();
     }
 
+    // Touch (Chrome's touch emulation, events sent through the DevTools protocol): one finger
+    // turns the planet about its centre (the eye keeps its distance), two fingers pinching
+    // out zoom in (the eye comes closer to the ground).
+    {
+      const { page, errors } = await open(context, '?preset=fire-ii&view=globe&camera=planet');
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+      const frames = (n) => page.evaluate(async (k) => { for (let i = 0; i < k; i++) await new Promise((r) => requestAnimationFrame(() => r())); }, n);
+      const eye = async () => { await frames(3); return JSON.parse(await page.evaluate(() => window.__edla_api.metrics())).eye; };
+      const touch = async (type, pts) => { await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([x, y], id) => ({ x, y, id })) }); await frames(1); };
+      const len = (v) => Math.hypot(...v);
+      const [cx, cy] = await page.evaluate(() => { const r = document.getElementById('app').getBoundingClientRect(); return [r.x + 0.6 * r.width, r.y + 0.5 * r.height]; });
+      const e0 = await eye();
+      await touch('touchStart', [[cx, cy]]);
+      for (let i = 1; i <= 12; i++) await touch('touchMove', [[cx + 10 * i, cy + 2 * i]]);
+      await touch('touchEnd', []);
+      const e1 = await eye();
+      const turned = Math.acos(Math.min(1, (e0[0] * e1[0] + e0[1] * e1[1] + e0[2] * e1[2]) / (len(e0) * len(e1)))) * 180 / Math.PI;
+      check(turned > 3 && Math.abs(len(e1) - len(e0)) < 0.01 * len(e0), 'touch: a one-finger drag turns the planet about its centre', `turned ${turned.toFixed(1)} deg, eye ${len(e0).toFixed(3)} -> ${len(e1).toFixed(3)} radii`);
+      await touch('touchStart', [[cx - 40, cy], [cx + 40, cy]]);
+      for (let i = 1; i <= 12; i++) await touch('touchMove', [[cx - 40 - 12 * i, cy], [cx + 40 + 12 * i, cy]]);
+      await touch('touchEnd', []);
+      const e2 = await eye();
+      check(len(e2) - 1 < 0.8 * (len(e1) - 1), 'touch: pinching out zooms in', `eye altitude ${(len(e1) - 1).toFixed(3)} -> ${(len(e2) - 1).toFixed(3)} radii`);
+      check(errors.length === 0, 'touch: no console errors', errors.join(' | '));
+      await page.close();
+    }
+
     // Invalid URL values are reported in the page, never a panic.
     const bad = await open(context, '?preset=fire-ii&flight_path_deg=-95&speed_km_s=fast');
     const badFile = join(OUT, 'invalid-url.png');
@@ -396,6 +425,26 @@ async function main() {
     await page.close();
   } finally {
     await cleanup();
+  }
+
+  // WebGPU where the browser offers it: Chromium's WebGPU on SwiftShader's Vulkan (no
+  // --disable-gpu). The app takes it over WebGL2, draws the globe, re-simulates, and the about
+  // box names it.
+  const WEBGPU = ['--enable-unsafe-webgpu', '--use-webgpu-adapter=swiftshader', '--enable-features=Vulkan',
+    '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
+  const { context: c3, cleanup: clean3 } = await launch(WEBGPU, ARGS.filter((a) => a !== '--disable-gpu'));
+  try {
+    const { page, errors, info } = await open(c3, '?preset=fire-ii&view=all');
+    check(info.ready && info.backend === 'webgpu' && /^WebGPU/.test(info.graphics || ''), 'WebGPU offered: the app uses it and the about box says so', `${info.backend}, "${info.graphics}" ${info.error || ''}`);
+    await page.waitForFunction(() => JSON.parse(window.__edla_api.metrics()).imagery === 'ready', null, { timeout: 20_000 }).catch(() => {});
+    const r = await redraw(page, 'flight_path_deg', -12);
+    const file = join(OUT, 'webgpu.png');
+    const img = PNG.sync.read(await page.screenshot({ path: file }));
+    console.log(`     WebGPU: re-simulation + redraw, app frame CPU ${f1(r.frame_ms)} ms; screenshot ${file}`);
+    check(stats(img, [0.25, 0.1, 0.6, 0.9]).variance > 100 && r.peak_g > 0, 'WebGPU: the globe is drawn and a slider re-simulates', `peak ${f1(r.peak_g)} g`);
+    check(errors.length === 0, 'WebGPU: no console errors', errors.join(' | '));
+  } finally {
+    await clean3();
   }
 
   // No WebGL, no WebGPU: a readable message instead of a blank canvas.

@@ -179,6 +179,11 @@ impl eframe::App for WebApp {
                     &JsValue::from_str(&info.backend.to_string()),
                 );
                 set_prop("__edla_adapter", &JsValue::from_str(&info.name));
+                // What the about box names: WebGPU or WebGL2, and the adapter.
+                set_prop(
+                    "__edla_graphics",
+                    &JsValue::from_str(&edla::app::about::describe_graphics(&info)),
+                );
             }
             set_prop("__edla_ready", &JsValue::TRUE);
         }
@@ -293,8 +298,9 @@ pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
 }
 
 /// `{"frames": …, "last_update_ms": …, "frame_cpu_ms": …, "peak_g": …, "mc_done": …,
-/// "mc_total": …, "planet": …, "imagery": "pending" | "ready" | "failed" | "none"}`: counters
-/// for the test harness.
+/// "mc_total": …, "planet": …, "imagery": "pending" | "ready" | "failed" | "none", "eye": [x, y,
+/// z]}`: counters for the test harness (`eye`: the globe camera's eye, planet radii from the
+/// centre).
 #[wasm_bindgen]
 pub fn metrics() -> Result<String, JsValue> {
     let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
@@ -312,14 +318,18 @@ pub fn metrics() -> Result<String, JsValue> {
         Some(imagery::Load::Failed) => "failed",
         None => "none",
     };
+    let eye = app.inner.state.figure.camera.eye();
     Ok(format!(
-        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\"}}",
+        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
         app.inner.frames,
         app.last_update_ms,
         app.inner.frame_cpu_ms,
         app.inner.state.current.summary.peak_deceleration.value,
         mc_done,
-        mc_total
+        mc_total,
+        eye.x,
+        eye.y,
+        eye.z
     ))
 }
 
