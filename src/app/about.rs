@@ -37,5 +37,10 @@ pub fn describe_graphics(info: &wgpu::AdapterInfo) -> String {
         wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => "WebGL2".to_string(),
         b => b.to_string(),
     };
-    format!("{api} · {}", info.name)
+    // A browser's WebGPU adapter has no name to give.
+    if info.name.is_empty() {
+        api
+    } else {
+        format!("{api} · {}", info.name)
+    }
 }

@@ -62,9 +62,18 @@ pub(crate) fn draw_bands(
         // bands are compressed towards the right end).
         let room = if spec.log_time { 0.3 } else { 0.22 };
         if x1 - x0 > room * span {
+            // Written from the band's outer edge inwards (its left edge in the left half of the
+            // axis, its right edge in the right half): a label wider than its band then runs
+            // into the neighbouring band, not off the plot.
+            let left_half = 0.5 * (x0 + x1) < x(first.t0_s) + 0.5 * span;
+            let (at, anchor, text) = if left_half {
+                (x0, egui::Align2::LEFT_TOP, format!(" {}", b.name))
+            } else {
+                (x1, egui::Align2::RIGHT_TOP, format!("{} ", b.name))
+            };
             p.text(
-                Text::new("", PlotPoint::new(0.5 * (x0 + x1), top), b.name)
-                    .anchor(egui::Align2::CENTER_TOP)
+                Text::new("", PlotPoint::new(at, top), text)
+                    .anchor(anchor)
                     .color(theme.text.gamma_multiply(0.8)),
             );
         }
