@@ -23,7 +23,21 @@ const CASES: &[(&str, &str, &str, &str)] = &[
         "mass_kg = 86.5",
         "mass_kg = -5.0",
         "vehicle.mass_kg",
-        "(0, ",
+        "[0.001, ",
+    ),
+    // Issue 12: 1e-308 kg passed and flew a 7e300 g "peak"; the lightest vehicle is 1 g, and
+    // the message writes the value in exponent form, not with 300 zeros.
+    (
+        "mass_kg = 86.5",
+        "mass_kg = 1e-308",
+        "vehicle.mass_kg",
+        "1e-308 is out of range: allowed [0.001, 100000000] kg",
+    ),
+    (
+        "reference_area_m2 = 0.354",
+        "reference_area_m2 = 1e-9",
+        "vehicle.reference_area_m2",
+        "1e-9 is out of range: allowed [1e-6, 10000] m2",
     ),
     ("mass_kg = 86.5", "mass_kg = nan", "vehicle.mass_kg", "NaN"),
     (

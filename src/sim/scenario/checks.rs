@@ -14,7 +14,12 @@ pub(super) fn ranged(
     if ok {
         Ok(v)
     } else {
-        let range = format!("{}{lo}, {hi}]", if lo_open { "(" } else { "[" });
+        let range = format!(
+            "{}{}, {}]",
+            if lo_open { "(" } else { "[" },
+            number(lo),
+            number(hi)
+        );
         let unit = if unit.is_empty() {
             String::new()
         } else {
@@ -22,8 +27,18 @@ pub(super) fn ranged(
         };
         Err(ScenarioError::new(
             key,
-            format!("{v} is out of range: allowed {range}{unit}"),
+            format!("{} is out of range: allowed {range}{unit}", number(v)),
         ))
+    }
+}
+
+/// A number as an error message writes it: plainly, or in exponent form when tiny or huge
+/// (1e-308, not three hundred zeros).
+pub(super) fn number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -83,6 +98,15 @@ pub(super) mod limits {
     /// Above Jupiter's escape speed (59.5 km/s), the fastest entries there are.
     pub const SPEED_KM_S: f64 = 80.0;
     pub const MASS_KG: f64 = 1.0e8;
+    /// The lightest vehicle: 1 g, a pebble-sized meteoroid (lighter bodies burn up, and the
+    /// continuum aerodynamics of the equations no longer hold).
+    pub const MIN_MASS_KG: f64 = 1.0e-3;
     pub const AREA_M2: f64 = 1.0e4;
+    /// The smallest reference area: 1 mm² (a diameter of 1.1 mm).
+    pub const MIN_AREA_M2: f64 = 1.0e-6;
+    /// The smallest diameter: 1 mm.
+    pub const MIN_DIAMETER_M: f64 = 1.0e-3;
+    /// The smallest ballistic coefficient: 0.01 kg/m², below a ballute's (~0.1 kg/m²).
+    pub const MIN_BALLISTIC_KG_M2: f64 = 0.01;
     pub const TIME_S: f64 = 1.0e8;
 }

@@ -172,8 +172,8 @@ impl ScenarioFile {
             None => ranged(
                 "vehicle.mass_kg",
                 required("vehicle.mass_kg", v.mass_kg, "mass in kg")?,
-                0.0,
-                true,
+                limits::MIN_MASS_KG,
+                false,
                 limits::MASS_KG,
                 "kg",
             )?,
@@ -188,14 +188,22 @@ impl ScenarioFile {
             (Some(a), None) => Some(ranged(
                 "vehicle.reference_area_m2",
                 a,
-                0.0,
-                true,
+                limits::MIN_AREA_M2,
+                false,
                 limits::AREA_M2,
                 "m2",
             )?),
             (None, Some(d)) => Some(
                 std::f64::consts::PI / 4.0
-                    * ranged("vehicle.diameter_m", d, 0.0, true, 100.0, "m")?.powi(2),
+                    * ranged(
+                        "vehicle.diameter_m",
+                        d,
+                        limits::MIN_DIAMETER_M,
+                        false,
+                        100.0,
+                        "m",
+                    )?
+                    .powi(2),
             ),
             (None, None) => None,
         };
@@ -214,8 +222,8 @@ impl ScenarioFile {
             let beta = ranged(
                 "vehicle.ballistic_coefficient_kg_m2",
                 beta,
-                0.0,
-                true,
+                limits::MIN_BALLISTIC_KG_M2,
+                false,
                 1.0e6,
                 "kg/m2",
             )?;
