@@ -448,3 +448,63 @@ fn the_about_box_names_the_graphics_and_the_map() {
         "Mars's map credited"
     );
 }
+
+/// A press that reaches egui together with its first move, with no hover before it (how a
+/// touch arrives from a browser between two frames), still turns the globe about its centre;
+/// a drag that begins on the exaggeration slider over the globe moves the slider, not the
+/// camera.
+#[test]
+fn a_touch_like_drag_turns_the_globe_and_a_slider_drag_does_not() {
+    let mut h = harness("fire-ii", [1280.0, 800.0]);
+    h.get_by_label("globe").click();
+    h.run();
+    let eye0 = h.state().st.figure.camera.eye();
+    let at = egui::pos2(800.0, 420.0);
+    let pressed = |pos, down| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed: down,
+        modifiers: egui::Modifiers::NONE,
+    };
+    h.input_mut().events.push(pressed(at, true));
+    h.input_mut()
+        .events
+        .push(egui::Event::PointerMoved(at + egui::vec2(10.0, 2.0)));
+    h.step();
+    for i in 2..=12 {
+        let p = at + egui::vec2(10.0 * i as f32, 2.0 * i as f32);
+        h.input_mut().events.push(egui::Event::PointerMoved(p));
+        h.step();
+    }
+    h.input_mut()
+        .events
+        .push(pressed(at + egui::vec2(120.0, 24.0), false));
+    h.run();
+    let eye1 = h.state().st.figure.camera.eye();
+    let turned = eye0.angle_between(eye1).to_degrees();
+    assert!(turned > 3.0, "the globe turned {turned}°");
+    assert!((eye1.length() - eye0.length()).abs() < 1e-3 * eye0.length());
+
+    // The exaggeration slider over the globe: dragging it leaves the camera where it is.
+    let slider = h
+        .get_all_by_role(egui::accesskit::Role::Slider)
+        .map(|n| n.rect())
+        .find(|r| r.min.x > 300.0 && r.min.y < 150.0)
+        .expect("the exaggeration slider over the globe");
+    let from = slider.center();
+    h.input_mut().events.push(egui::Event::PointerMoved(from));
+    h.step();
+    h.input_mut().events.push(pressed(from, true));
+    h.step();
+    for i in 1..=8 {
+        let p = from + egui::vec2(6.0 * i as f32, 0.0);
+        h.input_mut().events.push(egui::Event::PointerMoved(p));
+        h.step();
+    }
+    h.input_mut()
+        .events
+        .push(pressed(from + egui::vec2(48.0, 0.0), false));
+    h.run();
+    let eye2 = h.state().st.figure.camera.eye();
+    assert!(eye2.distance(eye1) < 1e-6, "{eye1:?} -> {eye2:?}");
+}

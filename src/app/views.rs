@@ -70,9 +70,8 @@ fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
     if r.double_clicked() {
         st.camera_follows = true;
         st.rebuild_figure();
-    } else if r.dragged() && ui.ctx().input(|i| i.multi_touch().is_none()) {
+    } else if let Some(d) = globe_drag(ui, &r, rect) {
         // One finger or the mouse turns the planet; two fingers pinch (below), not turn.
-        let d = r.drag_delta();
         let cam = st.camera_mut();
         // The ground under the pointer follows it: radians per pixel from the eye's altitude
         // and the field of view.
@@ -93,6 +92,32 @@ fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
     let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
     st.figure.globe_ui(&mut child, rect);
     camera_buttons(ui, st, rect);
+}
+
+/// How far the pointer turned the globe this frame (points): a drag of the globe's own, or a
+/// press that began on the globe while no other widget is being dragged. A touch that presses
+/// and moves between two frames can reach egui without the globe being hovered when it went
+/// down, so the drag is not the globe's though it began there (seen in Chromium's touch
+/// emulation); the press's origin decides. `None` during a two-finger gesture.
+fn globe_drag(ui: &egui::Ui, r: &egui::Response, rect: Rect) -> Option<egui::Vec2> {
+    if r.dragged() {
+        return ui
+            .ctx()
+            .input(|i| i.multi_touch().is_none())
+            .then(|| r.drag_delta());
+    }
+    let other = ui.ctx().dragged_id().is_some_and(|id| id != r.id);
+    let (down, origin, delta, pinch) = ui.ctx().input(|i| {
+        (
+            i.pointer.primary_down(),
+            i.pointer.press_origin(),
+            i.pointer.delta(),
+            i.multi_touch().is_some(),
+        )
+    });
+    let began_here = origin.is_some_and(|o| rect.contains(o))
+        && ui.ctx().layer_id_at(origin?) == Some(r.layer_id);
+    (down && began_here && !other && !pinch && delta != egui::Vec2::ZERO).then_some(delta)
 }
 
 /// The camera presets, the colouring of the trajectory and its altitude exaggeration, top

@@ -180,6 +180,18 @@ async function main() {
         const nativeDigest = JSON.parse(readFileSync(out, 'utf8')).digest;
         check(wasmDigest === nativeDigest, 'wasm and native trajectories identical (sample digest)', `${wasmDigest} vs ${nativeDigest}${st ? '' : ''}`);
         report.digest = { wasmDigest, nativeDigest };
+        // Every preset, untouched: the wasm's trajectory is the command line's, bit for bit.
+        const ids = execFileSync('cargo', ['run', '-q', '--', 'presets'], { cwd: ROOT, encoding: 'utf8' })
+          .split('\n').slice(1).map((l) => l.split(/\s+/)[0]).filter(Boolean);
+        const differ = [];
+        for (const id of ids) {
+          const w = await page.evaluate((qq) => window.__edla_api.digest(qq), `preset=${id}`);
+          const o = join(OUT, `native-${id}.json`);
+          execFileSync('cargo', ['run', '-q', '--', 'simulate', '--preset', id, '--json', o], { cwd: ROOT, encoding: 'utf8' });
+          const n = JSON.parse(readFileSync(o, 'utf8')).digest;
+          if (w !== n) differ.push(`${id}: ${w} vs ${n}`);
+        }
+        check(ids.length >= 18 && differ.length === 0, `every preset (${ids.length}): wasm and native trajectories identical`, differ.join(' | '));
       }
       check(errors.length === 0, `${q}: no console errors`, errors.join(' | '));
       await page.close();
