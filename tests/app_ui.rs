@@ -449,6 +449,42 @@ fn the_about_box_names_the_graphics_and_the_map() {
     );
 }
 
+/// Drags the primary pointer from `from` by `step` points a frame, `moves` times, then lets go.
+/// `hover_first`: the pointer rests there for a frame before the press (a mouse); otherwise
+/// the press and the first move arrive in one frame with no hover before (a touch from a
+/// browser between two frames).
+fn drag(
+    h: &mut Harness<'static, S>,
+    from: egui::Pos2,
+    step: egui::Vec2,
+    moves: usize,
+    hover_first: bool,
+) {
+    let press = |pos, pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    if hover_first {
+        h.input_mut().events.push(egui::Event::PointerMoved(from));
+        h.step();
+        h.input_mut().events.push(press(from, true));
+        h.step();
+    } else {
+        h.input_mut().events.push(press(from, true));
+    }
+    for i in 1..=moves {
+        let p = from + step * i as f32;
+        h.input_mut().events.push(egui::Event::PointerMoved(p));
+        h.step();
+    }
+    h.input_mut()
+        .events
+        .push(press(from + step * moves as f32, false));
+    h.run();
+}
+
 /// A press that reaches egui together with its first move, with no hover before it (how a
 /// touch arrives from a browser between two frames), still turns the globe about its centre;
 /// a drag that begins on the exaggeration slider over the globe moves the slider, not the
@@ -459,27 +495,13 @@ fn a_touch_like_drag_turns_the_globe_and_a_slider_drag_does_not() {
     h.get_by_label("globe").click();
     h.run();
     let eye0 = h.state().st.figure.camera.eye();
-    let at = egui::pos2(800.0, 420.0);
-    let pressed = |pos, down| egui::Event::PointerButton {
-        pos,
-        button: egui::PointerButton::Primary,
-        pressed: down,
-        modifiers: egui::Modifiers::NONE,
-    };
-    h.input_mut().events.push(pressed(at, true));
-    h.input_mut()
-        .events
-        .push(egui::Event::PointerMoved(at + egui::vec2(10.0, 2.0)));
-    h.step();
-    for i in 2..=12 {
-        let p = at + egui::vec2(10.0 * i as f32, 2.0 * i as f32);
-        h.input_mut().events.push(egui::Event::PointerMoved(p));
-        h.step();
-    }
-    h.input_mut()
-        .events
-        .push(pressed(at + egui::vec2(120.0, 24.0), false));
-    h.run();
+    drag(
+        &mut h,
+        egui::pos2(800.0, 420.0),
+        egui::vec2(10.0, 2.0),
+        12,
+        false,
+    );
     let eye1 = h.state().st.figure.camera.eye();
     let turned = eye0.angle_between(eye1).to_degrees();
     assert!(turned > 3.0, "the globe turned {turned}°");
@@ -491,20 +513,7 @@ fn a_touch_like_drag_turns_the_globe_and_a_slider_drag_does_not() {
         .map(|n| n.rect())
         .find(|r| r.min.x > 300.0 && r.min.y < 150.0)
         .expect("the exaggeration slider over the globe");
-    let from = slider.center();
-    h.input_mut().events.push(egui::Event::PointerMoved(from));
-    h.step();
-    h.input_mut().events.push(pressed(from, true));
-    h.step();
-    for i in 1..=8 {
-        let p = from + egui::vec2(6.0 * i as f32, 0.0);
-        h.input_mut().events.push(egui::Event::PointerMoved(p));
-        h.step();
-    }
-    h.input_mut()
-        .events
-        .push(pressed(from + egui::vec2(48.0, 0.0), false));
-    h.run();
+    drag(&mut h, slider.center(), egui::vec2(6.0, 0.0), 8, true);
     let eye2 = h.state().st.figure.camera.eye();
     assert!(eye2.distance(eye1) < 1e-6, "{eye1:?} -> {eye2:?}");
 }

@@ -38,20 +38,19 @@ struct Cell {
     range: Range<u32>,
 }
 
-/// Earth's coastline segments (uploaded once) and where each detail's are.
+/// Where each detail's and each cell's segments are in Earth's coastline buffer.
 #[derive(Debug, Clone)]
 pub(crate) struct Coastlines {
-    /// The 1:110m segments, then the 1:50m ones cell by cell.
-    pub(crate) segments: Vec<SegmentInstance>,
     coarse: Range<u32>,
     cells: Vec<Cell>,
 }
 
 impl Coastlines {
-    /// The vendored outlines as segments.
-    pub(crate) fn build() -> Self {
-        let mut segments = Vec::new();
-        push_ring_segments(&earth_rings(), |_| 0, &mut [&mut segments]);
+    /// The vendored outlines as segments (the 1:110m ones, then the 1:50m ones cell by cell,
+    /// to upload once) and where each detail's and cell's are.
+    pub(crate) fn build() -> (Vec<SegmentInstance>, Self) {
+        let mut segments: Vec<SegmentInstance> =
+            ring_segments(&earth_rings()).map(|(_, s)| s).collect();
         let coarse = 0..segments.len() as u32;
         let rows = (180.0 / CELL_DEG) as usize;
         let cols = (360.0 / CELL_DEG) as usize;
@@ -61,9 +60,8 @@ impl Coastlines {
             row * cols + col
         };
         let mut buckets: Vec<Vec<SegmentInstance>> = vec![Vec::new(); rows * cols];
-        {
-            let mut refs: Vec<&mut Vec<SegmentInstance>> = buckets.iter_mut().collect();
-            push_ring_segments(&earth_coastline_rings(), cell_of, &mut refs);
+        for (first, segment) in ring_segments(&earth_coastline_rings()) {
+            buckets[cell_of(first)].push(segment);
         }
         let mut cells = Vec::new();
         for (i, bucket) in buckets.into_iter().enumerate() {
@@ -90,11 +88,7 @@ impl Coastlines {
                 range: start..segments.len() as u32,
             });
         }
-        Self {
-            segments,
-            coarse,
-            cells,
-        }
+        (segments, Self { coarse, cells })
     }
 
     /// The segment ranges a view from `camera` (viewport `aspect`, width over height) draws:
@@ -139,14 +133,10 @@ impl Coastlines {
     }
 }
 
-/// Appends the rings' edges as segments to `out[bucket(first point)]`, all but the long
-/// closing edges along a pole or the antimeridian.
-fn push_ring_segments(
-    rings: &[Ring],
-    bucket: impl Fn((f64, f64)) -> usize,
-    out: &mut [&mut Vec<SegmentInstance>],
-) {
-    for ring in rings {
+/// The rings' edges as segments, each with its first point (lon_deg, lat_deg), all but the
+/// long closing edges along a pole or the antimeridian.
+fn ring_segments(rings: &[Ring]) -> impl Iterator<Item = ((f64, f64), SegmentInstance)> + '_ {
+    rings.iter().flat_map(|ring| {
         let pts: Vec<Vec3> = ring
             .points
             .iter()
@@ -158,18 +148,20 @@ fn push_ring_segments(
                 )
             })
             .collect();
-        for (i, p) in pts.iter().enumerate() {
-            let q = pts[(i + 1) % pts.len()];
-            if p.distance(q) < MAX_SEGMENT_CHORD {
-                out[bucket(ring.points[i])].push(SegmentInstance {
-                    p0: (*p).into(),
+        let n = pts.len();
+        (0..n).filter_map(move |i| {
+            let (p, q) = (pts[i], pts[(i + 1) % n]);
+            (p.distance(q) < MAX_SEGMENT_CHORD).then(|| {
+                let segment = SegmentInstance {
+                    p0: p.into(),
                     width_px: 1.0,
                     p1: q.into(),
                     color: COASTLINE_RGBA,
-                });
-            }
-        }
-    }
+                };
+                (ring.points[i], segment)
+            })
+        })
+    })
 }
 
 #[cfg(test)]
@@ -182,12 +174,12 @@ mod tests {
 
     #[test]
     fn every_fine_segment_is_in_one_cell_and_far_views_draw_the_coarse_ones() {
-        let c = Coastlines::build();
+        let (segments, c) = Coastlines::build();
         let fine: usize = c.cells.iter().map(|cell| cell.range.len()).sum();
-        assert_eq!(c.coarse.len() + fine, c.segments.len());
+        assert_eq!(c.coarse.len() + fine, segments.len());
         // Each segment lies within its cell's radius of the cell's centre.
         for cell in &c.cells {
-            for s in &c.segments[cell.range.start as usize..cell.range.end as usize] {
+            for s in &segments[cell.range.start as usize..cell.range.end as usize] {
                 let p = Vec3::from(s.p0) / COASTLINE_RHO;
                 assert!(
                     p.distance(cell.centre) <= cell.radius,
@@ -202,7 +194,7 @@ mod tests {
 
     #[test]
     fn a_close_view_draws_the_cells_it_sees_and_no_others() {
-        let c = Coastlines::build();
+        let (segments, c) = Coastlines::build();
         let bahamas = lat_lon_to_world(24f32.to_radians(), (-76f32).to_radians(), 1.0);
         let cameras = [
             // Straight down on the Bahamas from 300 km.
@@ -221,7 +213,7 @@ mod tests {
                 ..OrbitCamera::default()
             },
         ];
-        let fine = c.segments.len() - c.coarse.len();
+        let fine = segments.len() - c.coarse.len();
         for cam in cameras {
             let ranges = c.visible(&cam, 1.6);
             let drawn = count(&ranges);
@@ -232,7 +224,7 @@ mod tests {
             // Every fine segment that projects into the view, on the side facing the eye, is
             // among those drawn.
             let vp = cam.view_projection(1.6);
-            for (i, s) in c.segments.iter().enumerate().skip(c.coarse.len()) {
+            for (i, s) in segments.iter().enumerate().skip(c.coarse.len()) {
                 let p = Vec3::from(s.p0);
                 let clip = vp * p.extend(1.0);
                 let ndc = clip.truncate() / clip.w;

@@ -277,19 +277,15 @@ impl GlobeResources {
             contents: bytemuck::cast_slice(&indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let mut coastline_cells = Coastlines::build();
+        let (coast, coastline_cells) = Coastlines::build();
         let coastlines = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("coastlines"),
-            contents: bytemuck::cast_slice(&coastline_cells.segments),
+            contents: bytemuck::cast_slice(&coast),
             usage: wgpu::BufferUsages::VERTEX,
         });
         Self {
             coastlines,
-            coastline_cells: {
-                // Uploaded: only the ranges are needed from here on.
-                coastline_cells.segments = Vec::new();
-                coastline_cells
-            },
+            coastline_cells,
             sphere_pipeline,
             line_pipeline,
             sphere_layout,

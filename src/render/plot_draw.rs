@@ -179,14 +179,15 @@ pub fn show_plot(
                     plot = plot.height((plot_h - row_h - ui.spacing().item_spacing.y).max(40.0));
                     in_plot = false;
                 } else {
-                    let points: Vec<[f64; 2]> = curve_points
-                        .iter()
-                        .flatten()
-                        .copied()
-                        .chain(spec.markers.iter().map(|m| m.at))
-                        .collect();
-                    let placed =
-                        plot_layout::place_legend(&points, x_range, y_data, fraction, corner);
+                    let markers: Vec<[f64; 2]> = spec.markers.iter().map(|m| m.at).collect();
+                    let placed = plot_layout::place_legend(
+                        curve_points,
+                        &markers,
+                        x_range,
+                        y_data,
+                        fraction,
+                        corner,
+                    );
                     corner = placed.corner;
                     y_includes.extend(placed.include_y);
                 }

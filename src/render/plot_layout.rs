@@ -52,14 +52,16 @@ fn corner_box(corner: Corner, w: f64, h: f64) -> (f64, f64, f64, f64) {
     }
 }
 
-/// Chooses the legend's corner for data `points` (plot units) plotted over `x_data` and
+/// Chooses the legend's corner for the data, the `curves`' points and the `extra` ones
+/// (markers; plot units; read in place, as this runs every frame), plotted over `x_data` and
 /// `y_data` (the data's ranges with what the plot includes, before the margin), for a legend
 /// of `box_fraction` (its width and height as fractions of the plot area). The `preferred`
 /// corner wins when it is free; then the others, tops first. When every corner covers data,
 /// the legend goes to the top corner whose strip reaches least high, and the y axis is
 /// raised so that the data pass below it.
 pub fn place_legend(
-    points: &[[f64; 2]],
+    curves: &[Vec<[f64; 2]>],
+    extra: &[[f64; 2]],
     x_data: (f64, f64),
     y_data: (f64, f64),
     box_fraction: [f64; 2],
@@ -69,10 +71,10 @@ pub fn place_legend(
     let (y0, y1) = with_margin(y_data.0, y_data.1);
     let norm = |p: &[f64; 2]| [(p[0] - x0) / (x1 - x0), (p[1] - y0) / (y1 - y0)];
     let [w, h] = box_fraction;
+    let points = || curves.iter().flatten().chain(extra);
     let covered = |corner: Corner| {
         let (bx0, bx1, by0, by1) = corner_box(corner, w, h);
-        points
-            .iter()
+        points()
             .map(norm)
             .filter(|q| q[0] >= bx0 && q[0] <= bx1 && q[1] >= by0 && q[1] <= by1)
             .count()
@@ -103,8 +105,7 @@ pub fn place_legend(
     // The highest data point under each top corner's strip.
     let strip_top = |corner: Corner| {
         let (bx0, bx1, _, _) = corner_box(corner, w, h);
-        points
-            .iter()
+        points()
             .filter(|p| {
                 let q = norm(p);
                 q[0] >= bx0 && q[0] <= bx1
@@ -273,7 +274,8 @@ mod tests {
     fn a_free_preferred_corner_is_kept() {
         let pts = pulse();
         let p = place_legend(
-            &pts,
+            std::slice::from_ref(&pts),
+            &[],
             (0.0, 100.0),
             (0.0, 10.0),
             [0.3, 0.3],
@@ -295,7 +297,8 @@ mod tests {
             .map(|i| [i as f64, (i as f64 / 10.0).powi(2)])
             .collect();
         let p = place_legend(
-            &pts,
+            std::slice::from_ref(&pts),
+            &[],
             (0.0, 100.0),
             (0.0, 100.0),
             [0.3, 0.2],
@@ -315,7 +318,14 @@ mod tests {
             pts.extend([[s, 0.0], [s, 100.0], [0.0, s], [100.0, s]]);
         }
         let f = [0.35, 0.25];
-        let p = place_legend(&pts, (0.0, 100.0), (0.0, 100.0), f, Corner::LeftBottom);
+        let p = place_legend(
+            std::slice::from_ref(&pts),
+            &[],
+            (0.0, 100.0),
+            (0.0, 100.0),
+            f,
+            Corner::LeftBottom,
+        );
         assert!(
             matches!(p.corner, Corner::RightTop | Corner::LeftTop),
             "{p:?}"
@@ -332,7 +342,8 @@ mod tests {
         let mut more = pts.clone();
         more.extend((0..=100).map(|i| [i as f64, 10.0]));
         let p = place_legend(
-            &more,
+            std::slice::from_ref(&more),
+            &[],
             (0.0, 100.0),
             (0.0, 10.0),
             [0.5, 0.7],
