@@ -37,10 +37,18 @@ pub fn summary_text(sc: &Scenario, t: &Trajectory) -> String {
     }
     let _ = writeln!(
         o,
-        "stop: {} ({}), {} steps, {} evaluations\n",
+        "stop: {} ({}), {} steps{}, {} evaluations\n",
         t.stop_reason.describe(),
         t.stop_reason.id(),
-        t.segments.len(),
+        t.steps,
+        if t.segments.len() < t.steps {
+            format!(
+                " ({} stored: thinned to bound the memory)",
+                t.segments.len()
+            )
+        } else {
+            String::new()
+        },
         t.evaluations
     );
     let _ = writeln!(

@@ -88,6 +88,39 @@ impl Step {
         self.t0_s + self.h_s
     }
 
+    /// The continuous output's slopes dy/dt at the start and at the end of the step (per
+    /// second): the derivatives the method evaluated there (Dormand–Prince's dense output and
+    /// the Hermite cubic both match them).
+    pub fn end_slopes(&self) -> (StateVector, StateVector) {
+        let (hf0, hf1) = match &self.dense {
+            // y(θ) = c0 + θ c1 + θ(1−θ)(c2 + θ(c3 + (1−θ) c4)): y'(0) = c1 + c2, y'(1) = c1 − c2 − c3.
+            Dense::DormandPrince(c) => (c[1] + c[2], c[1] - c[2] - c[3]),
+            Dense::Hermite { hf0, hf1, .. } => (*hf0, *hf1),
+        };
+        (hf0 / self.h_s, hf1 / self.h_s)
+    }
+
+    /// This step and the `next` one (which starts where this one ends) as one step whose
+    /// continuous output is the cubic Hermite through the outer ends' states and slopes: what
+    /// a long run keeps when it thins its record (exact at the ends, O(h⁴) between them).
+    pub fn joined(&self, next: &Step) -> Step {
+        let h_s = next.t1_s() - self.t0_s;
+        let (f0, _) = self.end_slopes();
+        let (_, f1) = next.end_slopes();
+        Step {
+            t0_s: self.t0_s,
+            h_s,
+            y0: self.y0,
+            y1: next.y1,
+            dense: Dense::Hermite {
+                y0: self.y0,
+                y1: next.y1,
+                hf0: f0 * h_s,
+                hf1: f1 * h_s,
+            },
+        }
+    }
+
     /// State at time `t_s` within the step (continuous output).
     pub fn at(&self, t_s: f64) -> StateVector {
         let th = (t_s - self.t0_s) / self.h_s;
@@ -463,5 +496,40 @@ mod tests {
         assert!((y[0] - (-5.0f64).dexp()).abs() < 1e-9);
         // The 4th-order continuous extension: below 1e-8 inside steps.
         assert!(worst_dense < 1e-8, "{worst_dense}");
+    }
+
+    #[test]
+    fn the_end_slopes_are_the_derivatives_and_a_joined_step_is_a_fourth_order_cubic() {
+        // y' = −y: the slopes at a step's ends are −y there (DP's dense output is built on
+        // k1 and k7 = f(y1), to rounding); two steps joined give a Hermite cubic whose
+        // midpoint error is h⁴/384 · |y⁗| for the joined length h.
+        for method in [
+            Method::Rk4 { step_s: 0.2 },
+            Method::DormandPrince {
+                rtol: 1e-12,
+                max_step_s: 0.2,
+            },
+        ] {
+            let mut ig = Integrator::new(method, StateVector::repeat(1.0));
+            let y0 = StateVector::repeat(1.0);
+            let a = ig.step(&exp_decay, 0.0, &y0, 0.2).unwrap();
+            let b = ig
+                .step(&exp_decay, a.t1_s(), &a.y1, 0.4 - a.t1_s())
+                .unwrap();
+            let (f0, f1) = a.end_slopes();
+            assert!(
+                (f0 + a.y0).amax() < 1e-14 && (f1 + a.y1).amax() < 1e-12,
+                "{method:?}"
+            );
+            let j = a.joined(&b);
+            assert_eq!((j.t0_s, j.y0, j.y1), (a.t0_s, a.y0, b.y1));
+            let mid = 0.5 * (j.t0_s + j.t1_s());
+            let bound = j.h_s.powi(4) / 384.0 + 1e-9;
+            let err = (j.at(mid)[0] - (-mid).dexp()).abs();
+            assert!(
+                err < bound && err > 0.1 * j.h_s.powi(4) / 384.0,
+                "{method:?}: {err}"
+            );
+        }
     }
 }

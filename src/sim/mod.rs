@@ -26,6 +26,7 @@ pub mod phases;
 pub mod planet;
 pub mod propagate;
 pub mod propulsion;
+pub mod record;
 pub mod roots;
 pub(crate) mod sampling;
 pub mod scenario;

@@ -1,5 +1,5 @@
-//! The run's continuous output after the integration: the radiative heat load by quadrature
-//! on each step, the peaks located on the dense output, and samples at any time.
+//! The run's continuous output: the radiative heat load by quadrature on each step, the peaks
+//! located on the dense output, and samples at any time.
 
 use super::dynamics::Formulation;
 use super::dynamics::Observation;
@@ -117,22 +117,13 @@ pub(crate) fn no_radiation_between(world: &World, a: &Sample, b: &Sample) -> boo
     a.speed_m_s.max(b.speed_m_s) + gain < tauber_sutton_min_speed_m_s(gas)
 }
 
-/// Fills the samples' cumulative radiative heat load (sample k + 1 ends segment k).
-pub(crate) fn accumulate_radiative_load(
-    world: &World,
-    segments: &[Segment],
-    samples: &mut [Sample],
-) {
-    if world.planet.radiative_gas.is_none() {
-        return;
-    }
-    for k in 1..samples.len().min(segments.len() + 1) {
-        let step_load = if no_radiation_between(world, &samples[k - 1], &samples[k]) {
-            0.0
-        } else {
-            radiative_load_over(world, &segments[k - 1], samples[k - 1].t_s, samples[k].t_s)
-        };
-        samples[k].radiative_heat_load_j_m2 = samples[k - 1].radiative_heat_load_j_m2 + step_load;
+/// The radiative heat load (J/m²) of one step, from sample `a` at its start to `b` at its end,
+/// on its continuous output (zero without a radiative relation, or where none is possible).
+pub(crate) fn step_radiative_load(world: &World, seg: &Segment, a: &Sample, b: &Sample) -> f64 {
+    if world.planet.radiative_gas.is_none() || no_radiation_between(world, a, b) {
+        0.0
+    } else {
+        radiative_load_over(world, seg, a.t_s, b.t_s)
     }
 }
 
@@ -157,8 +148,18 @@ pub(crate) enum PeakOf {
 }
 
 impl PeakOf {
+    /// Every quantity whose peak the summary reports.
+    pub(crate) const ALL: [Self; 6] = [
+        Self::Deceleration,
+        Self::HeatFlux,
+        Self::DynamicPressure,
+        Self::HeatFluxDkr,
+        Self::RadiativeHeatFlux,
+        Self::TotalHeatFlux,
+    ];
+
     /// The quantity of a stored sample.
-    fn of_sample(self, s: &Sample) -> f64 {
+    pub(crate) fn of_sample(self, s: &Sample) -> f64 {
         match self {
             Self::Deceleration => s.deceleration_g,
             Self::HeatFlux => s.heat_flux_w_m2,

@@ -5,7 +5,8 @@ use super::breakpoints::{kink_step_cap_s, schedule_step_cap_s};
 use super::descent::{Configuration, EngineStatus};
 use super::dynamics::{Formulation, Observation};
 use super::integrate::{Integrator, Method, Step};
-use super::output::{PeakOf, accumulate_radiative_load, flat_peak, locate_peak};
+use super::output::{PeakOf, flat_peak, locate_peak};
+use super::record::Record;
 use super::roots::find_root;
 use super::sampling::sample_of;
 use super::sequence::{
@@ -145,9 +146,10 @@ pub fn propagate(
     let mut g_prev: Vec<f64> = run.values(&obs);
     // Room for a typical run's steps (FIRE II takes ~85, a glide entry ~250): growing the
     // vectors of 660-byte segments step by step cost a tenth of a run in copies.
-    let mut samples = Vec::with_capacity(INITIAL_CAPACITY);
-    samples.push(sample_of(world, run.form, &run.cfg, &obs, start));
-    let mut segments: Vec<Segment> = Vec::with_capacity(INITIAL_CAPACITY);
+    let mut record = Record::new(
+        sample_of(world, run.form, &run.cfg, &obs, start),
+        INITIAL_CAPACITY,
+    );
     let mut g1: Vec<f64> = Vec::with_capacity(g_prev.len());
 
     let stop_reason = loop {
@@ -157,7 +159,7 @@ pub fn propagate(
         if run.t >= stop.time_s - t_end_tol {
             break StopReason::TimeLimit;
         }
-        if segments.len() >= stop.max_steps {
+        if record.steps() >= stop.max_steps {
             break StopReason::StepLimit;
         }
         if run.form == Formulation::Spherical
@@ -213,29 +215,31 @@ pub fn propagate(
         let Some((spec, te, ye)) = cut else {
             run.t = step.t1_s();
             run.y = step.y1;
-            segments.push(Segment {
+            obs = obs1;
+            std::mem::swap(&mut g_prev, &mut g1);
+            let end = sample_of(world, form, &cfg, &obs, start);
+            let segment = Segment {
                 formulation: form,
                 config: cfg,
                 step,
-            });
-            obs = obs1;
-            std::mem::swap(&mut g_prev, &mut g1);
-            samples.push(sample_of(world, form, &cfg, &obs, start));
+            };
+            record.push(world, segment, end);
             if run.enter_terminal(&obs) {
                 obs = run.observe();
                 g_prev = run.values(&obs);
             }
             continue;
         };
-        segments.push(Segment {
-            formulation: form,
-            config: cfg,
-            step,
-        });
         run.t = te;
         run.y = ye;
         let o = run.observe();
-        samples.push(sample_of(world, form, &cfg, &o, start));
+        let end = sample_of(world, form, &cfg, &o, start);
+        let segment = Segment {
+            formulation: form,
+            config: cfg,
+            step,
+        };
+        record.push(world, segment, end);
         match spec.action {
             Action::Stop(reason) => {
                 run.record(&spec, &o);
@@ -260,8 +264,11 @@ pub fn propagate(
             }
         }
     };
-    run.report_unfired(&samples);
-    accumulate_radiative_load(world, &segments, &mut samples);
+    run.report_unfired(record.last());
+    let steps = record.steps();
+    let Record {
+        segments, samples, ..
+    } = record;
 
     let mut traj = Trajectory {
         name: name.to_string(),
@@ -282,6 +289,7 @@ pub fn propagate(
         stop_reason,
         segments,
         evaluations: run.ig.evaluations,
+        steps,
     };
     traj.summary.peak_deceleration = locate_peak(&traj, PeakOf::Deceleration);
     traj.summary.peak_heat_flux = locate_peak(&traj, PeakOf::HeatFlux);
@@ -540,8 +548,7 @@ impl Run<'_> {
     }
 
     /// Parachutes that never deployed and an engine never lit are events at the end of the run.
-    fn report_unfired(&mut self, samples: &[Sample]) {
-        let Some(end) = samples.last() else { return };
+    fn report_unfired(&mut self, end: &Sample) {
         let at_end = |kind, index| Event {
             kind,
             t_s: end.t_s,

@@ -438,7 +438,7 @@ pub struct Trajectory {
     pub name: String,
     /// The world it was flown in.
     pub world: World,
-    /// Samples at the start and at the end of every step.
+    /// Samples at the start and at the end of every stored step.
     pub samples: Vec<Sample>,
     /// Events in time order.
     pub events: Vec<Event>,
@@ -446,10 +446,15 @@ pub struct Trajectory {
     pub stop_reason: StopReason,
     /// Peaks and totals.
     pub summary: Summary,
-    /// The steps, for continuous output at any time.
+    /// The stored steps, for continuous output at any time: every step the integrator took, or
+    /// fewer, longer ones when a run over [`STORED_STEPS_BUDGET`] steps was thinned.
+    ///
+    /// [`STORED_STEPS_BUDGET`]: super::record::STORED_STEPS_BUDGET
     pub segments: Vec<Segment>,
     /// Right-hand-side evaluations used.
     pub evaluations: usize,
+    /// Integrator steps taken (more than `segments` when the record was thinned).
+    pub steps: usize,
 }
 
 impl Trajectory {
@@ -566,6 +571,8 @@ impl Trajectory {
                 "speed_m_s": e.speed_m_s,
             })).collect::<Vec<_>>(),
             "samples": self.samples.len(),
+            "steps": self.steps,
+            "stored_steps": self.segments.len(),
             "digest": self.digest(),
         });
         // A launch vehicle's keys sit at the top level (burnouts, orbit, Δv budget, …).
