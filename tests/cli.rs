@@ -285,3 +285,23 @@ fn entry_theory_bad_inputs() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("nope") && err.contains("terms"), "{err}");
 }
+
+/// A file over the scenario limit is refused before it is read: exit code 2, one line.
+#[test]
+fn a_file_over_1_mib_is_refused_in_one_line() {
+    let file = common::cli::tmp("cli-large", "large.toml");
+    let text = format!(
+        "{}\n{}",
+        edla::sim::preset("fire-ii").unwrap().toml,
+        "#".repeat(2 << 20)
+    );
+    std::fs::write(&file, text).unwrap();
+    let out = common::cli::edla(&["simulate", file.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("too large for a scenario file: allowed [0, 1048576] bytes"),
+        "{stderr}"
+    );
+}

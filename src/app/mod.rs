@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod ascent_panel;
 pub mod descent_panel;
 pub mod equations;
+pub mod import;
 pub mod inputs;
 pub mod montecarlo;
 pub mod state;

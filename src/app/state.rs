@@ -21,6 +21,10 @@ use crate::sim::{Scenario, Trajectory};
 const COARSE_RTOL: f64 = 1e-5;
 /// A full run slower than this (ms) makes dragging use the coarse run.
 const FRAME_BUDGET_MS: f64 = 8.0;
+/// The most integration steps a run in the app takes (the file's `stop.max_steps` is lowered
+/// to it): a run the page waits for stays under ~0.3 s in the browser (a 100 000-step RK4
+/// orbit), where the command line would fly the file's 200 000 steps or more.
+pub const APP_MAX_STEPS: usize = 100_000;
 
 /// Everything the app shows and the student changed.
 pub struct AppState {
@@ -78,6 +82,9 @@ pub struct AppState {
     pub coarse: bool,
     /// Messages about ignored URL parameters and imports.
     pub notices: Vec<String>,
+    /// Why the current run stopped short of what its file asks, if it did (the app's step
+    /// limit).
+    pub run_notice: Option<String>,
     /// The plots chosen, in order; empty: the run's defaults (an entry's four or a descent's).
     pub plots: Vec<PlotKind>,
     /// Time plots on a log axis; `None`: when the run's canopy descent lasts more than twice
@@ -136,6 +143,7 @@ impl AppState {
             last_update_ms: 0.0,
             coarse: false,
             notices: Vec::new(),
+            run_notice: None,
             plots: Vec::new(),
             log_time: None,
             theory: true,
@@ -315,6 +323,8 @@ impl AppState {
             }
             Ok(mut sc) => {
                 self.error = None;
+                let file_max_steps = sc.stop.max_steps;
+                sc.stop.max_steps = file_max_steps.min(APP_MAX_STEPS);
                 let coarse = dragging && self.last_update_ms > FRAME_BUDGET_MS && !self.coarse;
                 if coarse || (dragging && self.coarse) {
                     if let crate::sim::integrate::Method::DormandPrince { rtol, .. } =
@@ -327,6 +337,18 @@ impl AppState {
                     self.coarse = false;
                 }
                 self.current = sc.run();
+                if self.current.stop_reason == crate::sim::trajectory::StopReason::StepLimit
+                    && file_max_steps > APP_MAX_STEPS
+                {
+                    let notice = format!(
+                        "stopped at the app's limit of {APP_MAX_STEPS} steps (the file allows \
+                         {file_max_steps}: a longer run would hold the page); the command line \
+                         flies it in full"
+                    );
+                    self.run_notice = Some(notice);
+                } else {
+                    self.run_notice = None;
+                }
                 self.theory_report = Some(TheoryReport::of(&self.current));
                 self.descent_report =
                     (!self.current.world.descent.is_empty()).then(|| self.current.descent_report());

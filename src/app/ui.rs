@@ -31,8 +31,9 @@ pub trait Platform {
     fn pick_toml(&mut self) -> Result<(), String> {
         Err("no file dialog here: drop a .toml scenario file on the window".into())
     }
-    /// A picked or dropped file's name and text, once it has arrived.
-    fn take_import(&mut self) -> Option<(String, String)> {
+    /// A picked or dropped file's name and text (or why it could not be read), once it has
+    /// arrived.
+    fn take_import(&mut self) -> Option<(String, Result<String, String>)> {
         None
     }
     /// A file dropped on the page (web: read asynchronously, then handed back by
@@ -185,18 +186,20 @@ fn handle_imports(
     for f in dropped {
         let name = f.path().display().to_string();
         #[cfg(not(target_arch = "wasm32"))]
-        match f
-            .bytes()
-            .and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8 text".to_string()))
         {
-            Ok(text) => us.status = import(st, &name, &text),
-            Err(e) => us.status = format!("{name}: {e}"),
+            us.status = match super::import::dropped_text(&name, &*f) {
+                Ok(text) => import(st, &name, &text),
+                Err(e) => e,
+            };
         }
         #[cfg(target_arch = "wasm32")]
         platform.accept_dropped(name, f);
     }
     while let Some((name, text)) = platform.take_import() {
-        us.status = import(st, &name, &text);
+        us.status = match text {
+            Ok(text) => import(st, &name, &text),
+            Err(e) => e,
+        };
     }
 }
 
@@ -474,7 +477,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         st.resimulate(dragging);
     }
     super::montecarlo::monte_carlo_panel(ui, st);
-    for n in &st.notices {
+    for n in st.notices.iter().chain(&st.run_notice) {
         ui.colored_label(Color32::from_rgb(190, 120, 0), n);
     }
     ui.add_space(6.0);

@@ -59,6 +59,14 @@ pub fn ascent_text(o: &mut String, t: &Trajectory) {
                 e.period_s / 60.0
             );
         }
+        Some(e) if !e.apogee_alt_m.is_finite() => {
+            let _ = writeln!(
+                o,
+                "no orbit: escape (eccentricity {:.5}, no apogee), perigee {:.1} km",
+                e.eccentricity,
+                m_to_km(e.perigee_alt_m)
+            );
+        }
         Some(e) => {
             let _ = writeln!(
                 o,

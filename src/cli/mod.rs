@@ -117,6 +117,17 @@ impl ScenarioSource {
 
 /// Reads a scenario file; `atmosphere.file` is resolved relative to its folder.
 pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
+    // A file over the limit is refused before it is read (the parse refuses it too).
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.len() > crate::sim::scenario::MAX_SCENARIO_BYTES as u64
+    {
+        return Err(CliError(format!(
+            "{}: scenario: {} bytes is too large for a scenario file: allowed [0, {}] bytes (1 MiB)",
+            path.display(),
+            meta.len(),
+            crate::sim::scenario::MAX_SCENARIO_BYTES
+        )));
+    }
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError(format!("{}: cannot read: {e}", path.display())))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();

@@ -285,7 +285,6 @@ impl Trajectory {
             .collect();
         let orbit = self.final_orbit();
         let reached = orbit.is_some_and(|o| o.is_orbit(&self.world));
-        let finite = |x: f64| if x.is_finite() { Some(x) } else { None };
         let q = &self.summary.peak_dynamic_pressure;
         serde_json::json!({
             "burnouts": burnouts,
@@ -296,19 +295,8 @@ impl Trajectory {
                 "altitude_m": q.alt_m,
             },
             "orbit_reached": reached,
-            "orbit": orbit.filter(|_| reached).map(|o| serde_json::json!({
-                "perigee_alt_m": o.perigee_alt_m,
-                "apogee_alt_m": finite(o.apogee_alt_m),
-                "inclination_deg": rad_to_deg(o.inclination_rad),
-                "eccentricity": o.eccentricity,
-                "period_s": finite(o.period_s),
-                "semi_major_axis_m": o.semi_major_axis_m,
-            })),
-            "final_osculating_orbit": orbit.map(|o| serde_json::json!({
-                "perigee_alt_m": o.perigee_alt_m,
-                "apogee_alt_m": finite(o.apogee_alt_m),
-                "eccentricity": o.eccentricity,
-            })),
+            "orbit": orbit.filter(|_| reached).map(|o| orbit_json(&o, true)),
+            "final_osculating_orbit": orbit.map(|o| orbit_json(&o, false)),
             "delta_v_budget": {
                 "ideal_m_s": budget.ideal_m_s,
                 "pressure_loss_m_s": budget.pressure_loss_m_s,
@@ -324,4 +312,31 @@ impl Trajectory {
             },
         })
     }
+}
+
+/// An orbit's JSON: perigee, apogee and eccentricity (and, `in_full`, the inclination, period
+/// and semi-major axis). An escape orbit (e ≥ 1) has no apogee and no period: those keys are
+/// left out and `"escape": true` says why.
+fn orbit_json(o: &OrbitElements, in_full: bool) -> serde_json::Value {
+    let mut doc = serde_json::json!({
+        "perigee_alt_m": o.perigee_alt_m,
+        "eccentricity": o.eccentricity,
+        "escape": !o.apogee_alt_m.is_finite(),
+    });
+    if let serde_json::Value::Object(m) = &mut doc {
+        if o.apogee_alt_m.is_finite() {
+            m.insert("apogee_alt_m".into(), o.apogee_alt_m.into());
+        }
+        if in_full {
+            m.insert(
+                "inclination_deg".into(),
+                rad_to_deg(o.inclination_rad).into(),
+            );
+            m.insert("semi_major_axis_m".into(), o.semi_major_axis_m.into());
+            if o.period_s.is_finite() {
+                m.insert("period_s".into(), o.period_s.into());
+            }
+        }
+    }
+    doc
 }

@@ -28,7 +28,14 @@ pub enum TableError {
     /// Fewer than two rows, or two rows at the same altitude.
     #[error("{0}")]
     Shape(String),
+    /// More rows than [`MAX_TABLE_ROWS`].
+    #[error("more than {MAX_TABLE_ROWS} rows: a table is at most {MAX_TABLE_ROWS} rows")]
+    TooLong,
 }
+
+/// The most rows an atmosphere table may have (the published profiles have a few hundred; a
+/// metre-by-metre profile to 100 km has 100 001).
+pub const MAX_TABLE_ROWS: usize = 200_000;
 
 /// A tabulated atmosphere profile, ascending in altitude.
 #[derive(Debug, Clone, PartialEq)]
@@ -119,6 +126,9 @@ impl AtmosphereTable {
                     });
                 }
                 row[k] = v;
+            }
+            if rows.len() == MAX_TABLE_ROWS {
+                return Err(TableError::TooLong);
             }
             rows.push(row);
         }

@@ -1,7 +1,7 @@
 //! Validation of a launch vehicle: `[[stages]]`, `[guidance]` and the `[vehicle]` payload and
 //! fairing keys.
 
-use super::checks::{choice, limits, ranged, required};
+use super::checks::{choice, limits, ranged, required, table_rows};
 use super::{ScenarioError, ScenarioFile};
 use crate::sim::ascent::{
     AscentGuidance, AscentVehicle, Fairing, LowerGuidance, MAX_STAGES, PitchOver, Stage, UpperLaw,
@@ -229,6 +229,7 @@ impl ScenarioFile {
                     "needs at least one [time_s, pitch_deg] point",
                 ));
             }
+            table_rows("guidance.pitch_table", pts)?;
             let mut points = Vec::new();
             for (i, p) in pts.iter().enumerate() {
                 let key = format!("guidance.pitch_table[{i}]");

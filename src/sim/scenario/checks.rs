@@ -32,6 +32,42 @@ pub(super) fn ranged(
     }
 }
 
+/// The largest scenario file (bytes): 1 MiB. The presets are 1–4 kB; a file over the limit
+/// (a 10 MB import, a table of a million rows) is refused before it is parsed, so it never
+/// takes the memory or the time its parse would.
+pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
+
+/// The most rows of a table inside a scenario file (Mach table, bank schedules, pitch table).
+pub const MAX_INLINE_TABLE_ROWS: usize = 10_000;
+
+/// Refuses a scenario text over [`MAX_SCENARIO_BYTES`].
+pub(super) fn file_size(bytes: usize) -> Result<(), ScenarioError> {
+    if bytes <= MAX_SCENARIO_BYTES {
+        return Ok(());
+    }
+    Err(ScenarioError::new(
+        "scenario",
+        format!(
+            "{bytes} bytes is too large for a scenario file: allowed [0, {MAX_SCENARIO_BYTES}] \
+             bytes (1 MiB)"
+        ),
+    ))
+}
+
+/// Refuses a table of more than [`MAX_INLINE_TABLE_ROWS`] rows at `key`.
+pub(super) fn table_rows<T>(key: &str, rows: &[T]) -> Result<(), ScenarioError> {
+    if rows.len() <= MAX_INLINE_TABLE_ROWS {
+        return Ok(());
+    }
+    Err(ScenarioError::new(
+        key,
+        format!(
+            "{} rows is too many: allowed [1, {MAX_INLINE_TABLE_ROWS}] rows",
+            rows.len()
+        ),
+    ))
+}
+
 /// A number as an error message writes it: plainly, or in exponent form when tiny or huge
 /// (1e-308, not three hundred zeros).
 pub(super) fn number(v: f64) -> String {
@@ -70,6 +106,7 @@ pub(super) fn schedule(
     if pts.is_empty() {
         return Err(ScenarioError::new(key, "needs at least one [x, y] point"));
     }
+    table_rows(key, pts)?;
     pts.iter()
         .enumerate()
         .map(|(i, p)| {

@@ -23,7 +23,7 @@ thread_local! {
     static CTX: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
 }
 
-type Imports = Rc<RefCell<VecDeque<(String, String)>>>;
+type Imports = Rc<RefCell<VecDeque<(String, Result<String, String>)>>>;
 
 /// The browser as the app's platform.
 struct WebPlatform {
@@ -106,13 +106,21 @@ impl Platform for WebPlatform {
                 if let Some(file) = el.files().and_then(|f| f.get(0)) {
                     let imports = imports.clone();
                     let name = file.name();
+                    // Refused by its size before it is read: a 10 MB file is never loaded.
+                    if let Err(e) = edla::app::import::size_ok(&name, file.size() as u64) {
+                        imports.borrow_mut().push_back((name, Err(e)));
+                        repaint();
+                        return;
+                    }
                     wasm_bindgen_futures::spawn_local(async move {
-                        if let Ok(text) = wasm_bindgen_futures::JsFuture::from(file.text()).await {
-                            imports
-                                .borrow_mut()
-                                .push_back((name, text.as_string().unwrap_or_default()));
-                            repaint();
-                        }
+                        let text = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
+                            Ok(t) => t
+                                .as_string()
+                                .ok_or_else(|| format!("{name}: not text; not imported")),
+                            Err(e) => Err(format!("{name}: cannot read: {e:?}; not imported")),
+                        };
+                        imports.borrow_mut().push_back((name, text));
+                        repaint();
                     });
                 }
             });
@@ -124,7 +132,7 @@ impl Platform for WebPlatform {
         pick().map_err(|e| format!("file picker: {e:?}"))
     }
 
-    fn take_import(&mut self) -> Option<(String, String)> {
+    fn take_import(&mut self) -> Option<(String, Result<String, String>)> {
         self.imports.borrow_mut().pop_front()
     }
 
@@ -132,11 +140,8 @@ impl Platform for WebPlatform {
         let imports = self.imports.clone();
         wasm_bindgen_futures::spawn_local(async move {
             let text = match file.bytes_async().await {
-                Ok(b) => String::from_utf8(b).unwrap_or_default(),
-                Err(e) => {
-                    log::error!("{name}: {e}");
-                    return;
-                }
+                Ok(b) => edla::app::import::text_of(&name, b),
+                Err(e) => Err(format!("{name}: cannot read: {e}; not imported")),
             };
             imports.borrow_mut().push_back((name, text));
             repaint();
