@@ -18,4 +18,5 @@ pub mod app;
 pub mod cli;
 #[cfg(feature = "render")]
 pub mod render;
+pub mod robustness;
 pub mod sim;

@@ -14,12 +14,10 @@
 
 mod common;
 
-use edla::cli::summary_text;
+use edla::robustness::check_outputs;
 use edla::sim::scenario::{PRESETS, Scenario, ScenarioError};
-use edla::sim::trajectory::Trajectory;
 use proptest::prelude::*;
 use proptest::sample::Index;
-use std::collections::BTreeSet;
 use toml::{Table, Value};
 
 /// One step of a path to a value inside a TOML document.
@@ -83,89 +81,12 @@ fn preset_document(index: usize) -> (Value, Vec<Vec<Step>>) {
     (doc, paths)
 }
 
-/// The keys of the summary JSON that may be null: each is an `Option` in the core, a section
-/// or a moment that a run may not have (no skip or no apogee in it, no descent system, a
-/// canopy never deployed or never jettisoned, an engine never lit, no touchdown, no orbit).
-/// A NaN would be written as null anywhere else.
-const MAY_BE_NULL: [&str; 17] = [
-    "descent",
-    "descent.engine",
-    "descent.engine.cutoff_time_s",
-    "descent.engine.ignition",
-    "descent.gate",
-    "descent.parachutes[].deploy",
-    "descent.parachutes[].inflated_time_s",
-    "descent.parachutes[].jettison_time_s",
-    "descent.parachutes[].opening_load_g",
-    "descent.parachutes[].released_time_s",
-    "events[].name",
-    "final_osculating_orbit",
-    "orbit",
-    "skip",
-    "skip.apogee_altitude_m",
-    "skip.apogee_time_s",
-    "touchdown",
-];
-
-fn null_paths(v: &serde_json::Value, path: String, out: &mut BTreeSet<String>) {
-    match v {
-        serde_json::Value::Null => {
-            out.insert(path);
-        }
-        serde_json::Value::Object(m) => {
-            for (k, x) in m {
-                let p = if path.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{path}.{k}")
-                };
-                null_paths(x, p, out);
-            }
-        }
-        serde_json::Value::Array(a) => {
-            for x in a {
-                null_paths(x, format!("{path}[]"), out);
-            }
-        }
-        _ => {}
-    }
-}
-
-/// The properties of a valid scenario's run.
+/// The properties of a valid scenario's run (the checks the fuzz harness makes too), and the
+/// same digest when it is flown again.
 fn check_run(scenario: &Scenario, text: &str) -> Result<(), TestCaseError> {
-    let t: Trajectory = scenario.run();
-    prop_assert!(!t.stop_reason.id().is_empty());
-    prop_assert!(!t.stop_reason.describe().is_empty());
-    let summary = summary_text(scenario, &t);
-    for word in summary.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
-        let w = word.to_ascii_lowercase();
-        prop_assert!(
-            !(w == "nan" || w.ends_with("inf") && w.trim_start_matches(['-', '+']) == "inf"),
-            "non-finite {word:?} in the summary of\n{text}\n{summary}"
-        );
-    }
-    let csv = t.to_csv();
-    for (row, line) in csv.lines().enumerate().skip(1) {
-        for field in line.split(',') {
-            if let Ok(x) = field.parse::<f64>() {
-                prop_assert!(x.is_finite(), "{field} in CSV row {row} of\n{text}");
-            }
-        }
-    }
-    let json = t.summary_json();
-    let mut nulls = BTreeSet::new();
-    null_paths(&json, String::new(), &mut nulls);
-    if std::env::var_os("EDLA_LIST_NULLS").is_some() {
-        for n in &nulls {
-            eprintln!("NULL {n}");
-        }
-        return Ok(());
-    }
-    for n in &nulls {
-        prop_assert!(
-            MAY_BE_NULL.contains(&n.as_str()),
-            "null (a non-finite number?) at {n} in the JSON of\n{text}"
-        );
+    let t = scenario.run();
+    if let Err(e) = check_outputs(scenario, &t) {
+        return Err(TestCaseError::fail(format!("{e}\nof\n{text}")));
     }
     prop_assert_eq!(scenario.run().digest(), t.digest(), "two runs differ");
     Ok(())

@@ -98,7 +98,7 @@ const CASES: &[(&str, &str, &str, &str)] = &[
         "nose_radius_m = 0.805",
         "nose_radius_m = 0.0",
         "vehicle.nose_radius_m",
-        "(0, 100]",
+        "[0.001, 100] m",
     ),
     (
         "drag_coefficient = 1.357",

@@ -192,8 +192,29 @@ pub fn state_from_query(query: &str) -> AppState {
     if let Some(t) = time {
         s.set_time(t);
     }
-    s.notices = notices;
+    s.notices = notices.iter().map(|n| one_line_notice(n)).collect();
     s
+}
+
+/// The longest notice shown (characters): a parameter's echoed value is cut there.
+const NOTICE_MAX_CHARS: usize = 400;
+
+/// A notice as the page shows it: one line (control characters from the address written as
+/// escapes) of at most [`NOTICE_MAX_CHARS`] characters.
+fn one_line_notice(n: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in n.chars().enumerate() {
+        if i == NOTICE_MAX_CHARS {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 fn set_flag(s: &mut AppState, key: &str, on: bool) {

@@ -96,6 +96,23 @@ pub struct SimulateArgs {
 #[error("{0}")]
 pub struct CliError(pub String);
 
+impl CliError {
+    /// The error as printed: one line, control characters (a newline in a file name given on
+    /// the command line) written as escapes.
+    pub fn line(&self) -> String {
+        self.0
+            .chars()
+            .flat_map(|c| {
+                if c.is_control() {
+                    c.escape_default().collect::<Vec<_>>()
+                } else {
+                    vec![c]
+                }
+            })
+            .collect()
+    }
+}
+
 impl ScenarioSource {
     /// Loads and validates the scenario.
     pub fn load(&self) -> Result<Scenario, CliError> {
@@ -128,7 +145,14 @@ pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
             crate::sim::scenario::MAX_SCENARIO_BYTES
         )));
     }
-    let text = std::fs::read_to_string(path)
+    // Read through a limit: a device or a file that grows (/dev/zero) ends at the limit too.
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| {
+            use std::io::Read;
+            f.take(crate::sim::scenario::MAX_SCENARIO_BYTES as u64 + 1)
+                .read_to_string(&mut text)
+        })
         .map_err(|e| CliError(format!("{}: cannot read: {e}", path.display())))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let reader = move |rel: &str| -> Result<String, String> {

@@ -41,6 +41,9 @@ pub struct StagingArgs {
     pub json: Option<PathBuf>,
 }
 
+/// The smallest structural ratio ε a stage may have.
+const MIN_STRUCTURAL_RATIO: f64 = 1e-3;
+
 fn check(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, CliError> {
     if v.is_finite() && v > lo && v < hi {
         Ok(v)
@@ -65,13 +68,14 @@ pub fn run(a: &StagingArgs) -> Result<String, CliError> {
     let mut stages = Vec::new();
     for (i, (&isp, &eps)) in a.isp_s.iter().zip(&a.structural).enumerate() {
         let isp = check(&format!("--isp-s (stage {})", i + 1), isp, 0.0, 1e4, " s")?;
-        let eps = check(
-            &format!("--structural (stage {})", i + 1),
-            eps,
-            0.0,
-            1.0,
-            "",
-        )?;
+        // Below 0.1 % structure a stage is not physical (flown stages have 3–20 %), and the
+        // mass ratio 1/ε overflows as ε goes to zero.
+        let flag = format!("--structural (stage {})", i + 1);
+        if !(eps.is_finite() && (MIN_STRUCTURAL_RATIO..1.0).contains(&eps)) {
+            return Err(CliError(format!(
+                "{flag}: {eps} is out of range: allowed [{MIN_STRUCTURAL_RATIO}, 1)"
+            )));
+        }
         stages.push(StageSpec::from_isp(isp, eps));
     }
     let best = staging::optimal(dv, &stages, payload).map_err(|e| CliError(e.to_string()))?;

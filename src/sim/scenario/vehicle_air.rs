@@ -315,19 +315,21 @@ impl ScenarioFile {
                 "deg",
             )?))
         };
+        // Physical lower bounds: the heat flux grows as 1/√R_n and the wall temperature as
+        // ε^(−1/4), so a 1e-320 m nose or emissivity wrote an infinite flux or temperature.
         let nose = ranged(
             "vehicle.nose_radius_m",
             v.nose_radius_m.unwrap_or(1.0),
-            0.0,
-            true,
+            1e-3,
+            false,
             100.0,
             "m",
         )?;
         let emissivity = ranged(
             "vehicle.emissivity",
             v.emissivity.unwrap_or(DEFAULT_EMISSIVITY),
-            0.0,
-            true,
+            0.01,
+            false,
             1.0,
             "",
         )?;

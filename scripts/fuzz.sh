@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing (libFuzzer through cargo-fuzz) on the stable toolchain, without a
+# sanitizer (`-s none`: the sanitizers need nightly; Rust's own checks still panic):
+#   scripts/fuzz.sh [scenario|url] [SECONDS]
+# The scenario target is seeded with the presets, the URL target with share links. A crash
+# is saved under fuzz/artifacts/TARGET/ (replay: cargo fuzz run -s none TARGET FILE).
+set -euo pipefail
+target="${1:-scenario}"
+seconds="${2:-60}"
+cd "$(dirname "$0")/../fuzz"
+command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --version 0.13.2
+corpus="corpus/$target"
+mkdir -p "$corpus"
+features=()
+case "$target" in
+  scenario) cp ../scenarios/*.toml "$corpus/" ;;
+  url)
+    features=(--features url)
+    i=0
+    for q in "preset=fire-ii&view=all" "preset=huygens&camera=follow&colour=speed" \
+             "preset=saturn-v&plots=altitude_speed,deceleration&t=120" \
+             "preset=stardust&speed_km_s=12.5&theory=1&mc=50" "preset=apollo-lm&theme=dark"; do
+      printf '%s' "$q" > "$corpus/seed-$i"; i=$((i + 1))
+    done ;;
+  *) echo "unknown target $target (scenario, url)" >&2; exit 2 ;;
+esac
+cargo fuzz run -s none --release "${features[@]}" "$target" "$corpus" -- \
+  -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
