@@ -12,6 +12,7 @@ import { mkdtempSync, mkdirSync, writeFileSync, rmSync, readFileSync } from 'nod
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { hostileImports } from './hostile.mjs';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const WEB = join(HERE, '..');
@@ -412,6 +413,9 @@ async function main() {
       check(errors.length === 0, 'touch: no console errors', errors.join(' | '));
       await page.close();
     }
+
+    // Hostile files dropped on the page: refused or bounded with a message, the page answering.
+    await hostileImports({ context, open, check, redraw, repo: join(HERE, '..', '..'), f1 });
 
     // Invalid URL values are reported in the page, never a panic.
     const bad = await open(context, '?preset=fire-ii&flight_path_deg=-95&speed_km_s=fast');

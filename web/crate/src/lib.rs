@@ -138,6 +138,15 @@ impl Platform for WebPlatform {
 
     fn accept_dropped(&mut self, name: String, file: egui::DroppedFileHandle) {
         let imports = self.imports.clone();
+        // Refused by its size before its bytes are read into the page's memory.
+        if let Some(Err(e)) = file
+            .web_file()
+            .map(|f| edla::app::import::size_ok(&name, f.size() as u64))
+        {
+            imports.borrow_mut().push_back((name, Err(e)));
+            repaint();
+            return;
+        }
         wasm_bindgen_futures::spawn_local(async move {
             let text = match file.bytes_async().await {
                 Ok(b) => edla::app::import::text_of(&name, b),
@@ -335,6 +344,19 @@ pub fn metrics() -> Result<String, JsValue> {
         eye.x,
         eye.y,
         eye.z
+    ))
+}
+
+/// The app's status line (an import's or an export's result) and, on a second line, the
+/// current run's notice (stopped at the app's step limit), for the browser test.
+#[wasm_bindgen]
+pub fn status() -> Result<String, JsValue> {
+    let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
+    let app = runner.app_mut::<WebApp>().ok_or("app not running")?;
+    Ok(format!(
+        "{}\n{}",
+        app.inner.ui_state.status,
+        app.inner.state.run_notice.as_deref().unwrap_or("")
     ))
 }
 
