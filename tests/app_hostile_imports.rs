@@ -108,3 +108,77 @@ fn a_run_that_would_take_long_is_bounded_with_a_notice() {
     st.load_preset("fire-ii");
     assert_eq!(st.run_notice, None);
 }
+
+/// A file dropped on the native window, read from disk as the window's own handle reads it.
+#[derive(Debug)]
+struct DiskFile(std::path::PathBuf);
+
+impl egui::DroppedFile for DiskFile {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+struct NoFiles;
+
+impl edla::app::Platform for NoFiles {
+    fn save(&mut self, name: &str, _bytes: &[u8], _mime: &str) -> String {
+        format!("not saved: {name}")
+    }
+    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
+        Err("no renderer here".into())
+    }
+    fn set_query(&mut self, _q: &str) {}
+}
+
+/// Through the UI (egui_kittest): a file over 1 MiB dropped on the window is refused by its
+/// size on disk and the status line says so; a slow file then flies with its notice shown.
+#[test]
+fn files_dropped_on_the_window_show_their_message() {
+    use egui_kittest::kittest::Queryable;
+    let dir = std::env::temp_dir().join(format!("edla-drop-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    let big = dir.join("big.toml");
+    std::fs::write(&big, fire_ii_with(&"#".repeat(2 << 20))).expect("write");
+    let slow = dir.join("slow.toml");
+    let slow_text = preset("fire-ii").expect("preset").toml.replace(
+        "altitude_km = 10.0",
+        "altitude_km = 10.0\nmax_steps = 100000000\n[integrator]\nmethod = \"rk4\"\nstep_s = 1e-6",
+    );
+    std::fs::write(&slow, slow_text).expect("write");
+    struct S {
+        st: AppState,
+        us: edla::app::UiState,
+    }
+    let mut h = egui_kittest::Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(
+            |ui, s: &mut S| edla::app::app_ui(ui, &mut s.st, &mut s.us, &mut NoFiles, 0.0),
+            S {
+                st: AppState::new("fire-ii"),
+                us: edla::app::UiState::default(),
+            },
+        );
+    h.run();
+    let drop_file = |h: &mut egui_kittest::Harness<'_, S>, path: &std::path::Path| {
+        h.input_mut()
+            .dropped_files
+            .push(std::sync::Arc::new(DiskFile(path.to_path_buf())));
+        h.run();
+    };
+    drop_file(&mut h, &big);
+    assert!(
+        h.query_by_label_contains("is too large for a scenario file: allowed [0, 1048576]")
+            .is_some(),
+        "the status line names the limit"
+    );
+    drop_file(&mut h, &slow);
+    assert!(
+        h.query_by_label_contains("stopped at the app's limit of 100000 steps")
+            .is_some()
+    );
+    assert_eq!(h.state().st.current.steps, APP_MAX_STEPS);
+}
