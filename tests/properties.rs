@@ -14,7 +14,8 @@
 
 mod common;
 
-use edla::robustness::check_outputs;
+use edla::robustness::{check_outputs, json_null_paths};
+use edla::sim::dispersion::{Dispersions, MonteCarlo};
 use edla::sim::scenario::{PRESETS, Scenario, ScenarioError};
 use proptest::prelude::*;
 use proptest::sample::Index;
@@ -176,6 +177,52 @@ proptest! {
                     "{name} = {}: the error names {:?}: {e}",
                     hostile_value(hostile),
                     e.key
+                );
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        // A quarter of the cases of the others (each is seven runs); PROPTEST_CASES scales it.
+        cases: ProptestConfig::default().cases / 4,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    /// A Monte Carlo of a changed preset (its `[dispersions]` or the default spread, 6 runs,
+    /// a random seed): its summary JSON has no null (a statistic of a NaN would be one) and
+    /// its per-run CSV no NaN or ∞.
+    #[test]
+    fn monte_carlo_outputs_are_finite(
+        preset in 0..PRESETS.len(),
+        changes in prop::collection::vec((any::<Index>(), 0.7f64..1.4), 0..4),
+        seed in any::<u64>(),
+    ) {
+        let (mut doc, paths) = preset_document(preset);
+        for (which, factor) in &changes {
+            if let Value::Float(x) = at(&mut doc, &paths[which.index(paths.len())]) {
+                *x *= factor;
+            }
+        }
+        let text = toml::to_string(&doc).expect("serialises");
+        let Ok(s) = Scenario::from_toml(&text, None) else {
+            return Ok(());
+        };
+        let mut d = s.dispersions.clone().unwrap_or_else(|| Dispersions::default_for(&s));
+        d.runs = 6;
+        d.seed = seed;
+        let mc = MonteCarlo::new(&s, d);
+        let runs = mc.runs(0..6);
+        let json = mc.summary_json(&runs);
+        let nulls = json_null_paths(&json);
+        prop_assert!(nulls.is_empty(), "nulls at {nulls:?} in the Monte Carlo of\n{text}");
+        for (row, line) in mc.runs_csv(&runs).lines().enumerate().skip(1) {
+            for field in line.split(',') {
+                prop_assert!(
+                    !field.parse::<f64>().is_ok_and(|x| !x.is_finite()),
+                    "{field} in row {row} of the runs of\n{text}"
                 );
             }
         }
