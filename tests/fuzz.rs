@@ -311,6 +311,25 @@ fn replay(target: &str, dir: &std::path::Path, check: &impl Fn(&str) -> Result<O
     assert!(broken.is_empty(), "{}", broken.join("\n"));
 }
 
+/// The inputs the fuzzers found (minimised where it helped), kept as regressions: each broke
+/// a property before its fix (a NaN heat flux at a held path's top, a null apogee of an escape
+/// orbit, an infinite flux from a 1e-320 m nose).
+#[test]
+fn the_found_scenarios_keep_their_properties() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz_regressions");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir)
+        .expect("tests/fuzz_regressions")
+        .flatten()
+    {
+        let text = std::fs::read_to_string(entry.path()).expect("UTF-8 text");
+        let outcome = check_scenario_text(&text, 200_000);
+        assert!(outcome.is_ok(), "{}: {outcome:?}", entry.path().display());
+        n += 1;
+    }
+    assert!(n >= 3, "{n} regression inputs");
+}
+
 #[test]
 fn fuzz_the_scenario_parser() {
     let seeds: Vec<String> = PRESETS.iter().map(|p| p.toml.to_string()).collect();

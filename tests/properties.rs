@@ -144,7 +144,11 @@ proptest! {
             Ok(s) => {
                 check_run(&s, &text)?;
                 if tally {
-                    eprintln!("TALLY flown {}", s.run().stop_reason.id());
+                    let t = s.run();
+                    eprintln!("TALLY flown {}", t.stop_reason.id());
+                    if t.stop_reason.id() == "integration-failure" {
+                        eprintln!("FAILED RUN {}\n{text}", t.stop_reason.describe());
+                    }
                 }
             }
             Err(e) => {

@@ -12,7 +12,9 @@ use std::sync::OnceLock;
 /// `k_si` in kg^½/m (1.7415e-4 for Earth air, 1.9027e-4 for CO₂; Sutton & Graves, NASA TR R-376,
 /// 1971), density `rho_kg_m3`, nose radius `nose_radius_m`, speed `speed_m_s`.
 pub fn sutton_graves_w_m2(k_si: f64, rho_kg_m3: f64, nose_radius_m: f64, speed_m_s: f64) -> f64 {
-    k_si * (rho_kg_m3 / nose_radius_m).sqrt() * speed_m_s.powi(3)
+    // The speed's magnitude: a held path's speed lands a hair below zero at its top (−2e-16
+    // m/s), which gave a negative flux here and a NaN in the Detra–Kemp–Riddell power.
+    k_si * (rho_kg_m3 / nose_radius_m).sqrt() * speed_m_s.abs().powi(3)
 }
 
 /// Detra–Kemp–Riddell cold-wall convective heat flux for air (W/m²):
@@ -27,7 +29,7 @@ pub fn detra_kemp_riddell_w_m2(rho_kg_m3: f64, nose_radius_m: f64, speed_m_s: f6
     C_W_CM2 * CM2_PER_M2 / nose_radius_m.sqrt()
         * (rho_kg_m3 / RHO_SL_KG_M3).sqrt()
         // x^3.15 as exp(3.15 ln x): the same to ~1e-15 at half of libm pow's cost.
-        * (3.15 * (speed_m_s / V_CIRC_M_S).dln()).dexp()
+        * (3.15 * (speed_m_s.abs() / V_CIRC_M_S).dln()).dexp()
 }
 
 /// The gas of a Tauber–Sutton radiative correlation.
