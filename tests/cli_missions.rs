@@ -155,7 +155,7 @@ fn staging_writes_the_optimal_split() {
         ),
         (
             vec!["--isp-s", "300", "--structural", "1.2"],
-            "--structural (stage 1): 1.2 is out of range: allowed (0, 1)",
+            "--structural (stage 1): 1.2 is out of range: allowed [0.001, 1)",
         ),
     ] {
         let mut all = vec!["staging", "--payload-kg", "100"];
