@@ -82,6 +82,17 @@ fn preset_document(index: usize) -> (Value, Vec<Vec<Step>>) {
     (doc, paths)
 }
 
+/// A preset with some of its numbers (chosen by index) scaled by their factors.
+fn scaled_preset(preset: usize, changes: &[(Index, f64)]) -> Value {
+    let (mut doc, paths) = preset_document(preset);
+    for (which, factor) in changes {
+        if let Value::Float(x) = at(&mut doc, &paths[which.index(paths.len())]) {
+            *x *= factor;
+        }
+    }
+    doc
+}
+
 /// The properties of a valid scenario's run (the checks the fuzz harness makes too), and the
 /// same digest when it is flown again.
 fn check_run(scenario: &Scenario, text: &str) -> Result<(), TestCaseError> {
@@ -119,13 +130,7 @@ proptest! {
         model in prop::option::weighted(0.2, prop::sample::select(MODELS.to_vec())),
         gravity in prop::option::weighted(0.2, prop::sample::select(GRAVITY.to_vec())),
     ) {
-        let (mut doc, paths) = preset_document(preset);
-        for (which, factor) in &changes {
-            let v = at(&mut doc, &paths[which.index(paths.len())]);
-            if let Value::Float(x) = v {
-                *x *= factor;
-            }
-        }
+        let mut doc = scaled_preset(preset, &changes);
         if let Value::Table(t) = &mut doc {
             if let Some(m) = model {
                 t.insert("model".into(), Value::String(m.into()));
@@ -204,12 +209,7 @@ proptest! {
         changes in prop::collection::vec((any::<Index>(), 0.7f64..1.4), 0..4),
         seed in any::<u64>(),
     ) {
-        let (mut doc, paths) = preset_document(preset);
-        for (which, factor) in &changes {
-            if let Value::Float(x) = at(&mut doc, &paths[which.index(paths.len())]) {
-                *x *= factor;
-            }
-        }
+        let doc = scaled_preset(preset, &changes);
         let text = toml::to_string(&doc).expect("serialises");
         let Ok(s) = Scenario::from_toml(&text, None) else {
             return Ok(());

@@ -1,17 +1,11 @@
 //! An imported scenario file's checks before it is parsed: its size (the scenario limit,
 //! checked before the bytes are read where the platform tells the size first) and UTF-8.
 
-use crate::sim::scenario::MAX_SCENARIO_BYTES;
+use crate::sim::scenario::check_scenario_size;
 
 /// Refuses a file of `bytes` over the scenario limit, naming the file and the limit.
 pub fn size_ok(name: &str, bytes: u64) -> Result<(), String> {
-    if bytes <= MAX_SCENARIO_BYTES as u64 {
-        return Ok(());
-    }
-    Err(format!(
-        "{name}: scenario: {bytes} bytes is too large for a scenario file: allowed [0, \
-         {MAX_SCENARIO_BYTES}] bytes (1 MiB); not imported"
-    ))
+    check_scenario_size(bytes).map_err(|e| format!("{name}: {e}; not imported"))
 }
 
 /// A file's bytes as scenario text: within the size limit and UTF-8.
@@ -37,6 +31,7 @@ pub fn dropped_text(name: &str, file: &dyn egui::DroppedFile) -> Result<String, 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::scenario::MAX_SCENARIO_BYTES;
 
     #[test]
     fn a_file_over_the_limit_or_not_utf8_is_refused_with_its_name() {

@@ -199,22 +199,14 @@ pub fn state_from_query(query: &str) -> AppState {
 /// The longest notice shown (characters): a parameter's echoed value is cut there.
 const NOTICE_MAX_CHARS: usize = 400;
 
-/// A notice as the page shows it: one line (control characters from the address written as
-/// escapes) of at most [`NOTICE_MAX_CHARS`] characters.
+/// A notice as the page shows it: one line ([`crate::cli::one_line`]) of at most
+/// [`NOTICE_MAX_CHARS`] characters.
 fn one_line_notice(n: &str) -> String {
-    let mut out = String::new();
-    for (i, c) in n.chars().enumerate() {
-        if i == NOTICE_MAX_CHARS {
-            out.push('…');
-            break;
-        }
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
+    let line = crate::cli::one_line(n);
+    match line.char_indices().nth(NOTICE_MAX_CHARS) {
+        Some((cut, _)) => format!("{}…", &line[..cut]),
+        None => line,
     }
-    out
 }
 
 fn set_flag(s: &mut AppState, key: &str, on: bool) {

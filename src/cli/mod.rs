@@ -97,20 +97,24 @@ pub struct SimulateArgs {
 pub struct CliError(pub String);
 
 impl CliError {
-    /// The error as printed: one line, control characters (a newline in a file name given on
-    /// the command line) written as escapes.
+    /// The error as printed: one line (see [`one_line`]).
     pub fn line(&self) -> String {
-        self.0
-            .chars()
-            .flat_map(|c| {
-                if c.is_control() {
-                    c.escape_default().collect::<Vec<_>>()
-                } else {
-                    vec![c]
-                }
-            })
-            .collect()
+        one_line(&self.0)
     }
+}
+
+/// Text as one printed line: control characters (a newline in a file name given on the
+/// command line, or in a page address's parameter) written as escapes.
+pub fn one_line(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 impl ScenarioSource {
@@ -135,15 +139,9 @@ impl ScenarioSource {
 /// Reads a scenario file; `atmosphere.file` is resolved relative to its folder.
 pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
     // A file over the limit is refused before it is read (the parse refuses it too).
-    if let Ok(meta) = std::fs::metadata(path)
-        && meta.len() > crate::sim::scenario::MAX_SCENARIO_BYTES as u64
-    {
-        return Err(CliError(format!(
-            "{}: scenario: {} bytes is too large for a scenario file: allowed [0, {}] bytes (1 MiB)",
-            path.display(),
-            meta.len(),
-            crate::sim::scenario::MAX_SCENARIO_BYTES
-        )));
+    if let Ok(meta) = std::fs::metadata(path) {
+        crate::sim::scenario::check_scenario_size(meta.len())
+            .map_err(|e| CliError(format!("{}: {e}", path.display())))?;
     }
     // Read through a limit: a device or a file that grows (/dev/zero) ends at the limit too.
     let mut text = String::new();

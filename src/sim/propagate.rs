@@ -13,7 +13,7 @@ use super::sequence::{
     Action, EventSpec, SINGULARITY_COS, apply, due_now, fixed_specs, sequence_specs,
 };
 use super::state::{SphericalState, StateVector};
-use super::trajectory::{Event, EventKind, Sample, Segment, StopReason, Summary, Trajectory};
+use super::trajectory::{Event, EventKind, Sample, StopReason, Summary, Trajectory};
 use super::world::World;
 use crate::sim::math::DetMath;
 
@@ -217,13 +217,7 @@ pub fn propagate(
             run.y = step.y1;
             obs = obs1;
             std::mem::swap(&mut g_prev, &mut g1);
-            let end = sample_of(world, form, &cfg, &obs, start);
-            let segment = Segment {
-                formulation: form,
-                config: cfg,
-                step,
-            };
-            record.push(world, segment, end);
+            record.push_step(world, form, cfg, step, &obs, start);
             if run.enter_terminal(&obs) {
                 obs = run.observe();
                 g_prev = run.values(&obs);
@@ -233,13 +227,7 @@ pub fn propagate(
         run.t = te;
         run.y = ye;
         let o = run.observe();
-        let end = sample_of(world, form, &cfg, &o, start);
-        let segment = Segment {
-            formulation: form,
-            config: cfg,
-            step,
-        };
-        record.push(world, segment, end);
+        record.push_step(world, form, cfg, step, &o, start);
         match spec.action {
             Action::Stop(reason) => {
                 run.record(&spec, &o);

@@ -14,7 +14,12 @@
 //!
 //! [`Step::joined`]: super::integrate::Step::joined
 
+use super::descent::Configuration;
+use super::dynamics::{Formulation, Observation};
+use super::integrate::Step;
 use super::output::{PeakOf, step_radiative_load};
+use super::sampling::sample_of;
+use super::state::SphericalState;
 use super::trajectory::{Sample, Segment};
 use super::world::World;
 
@@ -66,9 +71,30 @@ impl Record {
             .expect("the start sample is always there")
     }
 
+    /// Adds a step integrated in `formulation` and `config` whose run went on from `end` (its
+    /// end, or the event it was cut at), with the sample there (`start` gives the downrange
+    /// origin).
+    pub fn push_step(
+        &mut self,
+        world: &World,
+        formulation: Formulation,
+        config: Configuration,
+        step: Step,
+        end: &Observation,
+        start: &SphericalState,
+    ) {
+        let sample = sample_of(world, formulation, &config, end, start);
+        let segment = Segment {
+            formulation,
+            config,
+            step,
+        };
+        self.push(world, segment, sample);
+    }
+
     /// Adds a step ending at `end`: its radiative load is added to the cumulative one, then it
     /// is stored, or joined to the last stored segment when the record is thinned.
-    pub fn push(&mut self, world: &World, segment: Segment, mut end: Sample) {
+    fn push(&mut self, world: &World, segment: Segment, mut end: Sample) {
         self.steps += 1;
         let before = self.last();
         end.radiative_heat_load_j_m2 =
@@ -114,10 +140,8 @@ impl Record {
     fn thin(&mut self) {
         for _ in 0..u32::BITS - 1 {
             self.stride = self.stride.saturating_mul(2);
-            let before = self.segments.len();
             self.thin_once();
-            let after = self.segments.len();
-            if after <= STORED_STEPS_BUDGET * 3 / 4 || after == before && self.stride == u32::MAX {
+            if self.segments.len() <= STORED_STEPS_BUDGET * 3 / 4 {
                 break;
             }
         }

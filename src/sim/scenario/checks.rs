@@ -40,9 +40,10 @@ pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
 /// The most rows of a table inside a scenario file (Mach table, bank schedules, pitch table).
 pub const MAX_INLINE_TABLE_ROWS: usize = 10_000;
 
-/// Refuses a scenario text over [`MAX_SCENARIO_BYTES`].
-pub(super) fn file_size(bytes: usize) -> Result<(), ScenarioError> {
-    if bytes <= MAX_SCENARIO_BYTES {
+/// Refuses a scenario file of `bytes` over [`MAX_SCENARIO_BYTES`] (the parse, the command
+/// line by the size on disk and the app's imports by the file's size all say it this way).
+pub fn check_scenario_size(bytes: u64) -> Result<(), ScenarioError> {
+    if bytes <= MAX_SCENARIO_BYTES as u64 {
         return Ok(());
     }
     Err(ScenarioError::new(

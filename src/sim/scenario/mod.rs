@@ -13,7 +13,7 @@ mod presets;
 mod validate;
 mod vehicle_air;
 
-pub use checks::{DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES};
+pub use checks::{DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES, check_scenario_size};
 pub use file::{
     AtmosphereFile, DescentEngineFile, DispersionsFile, GuidanceFile, IntegratorFile,
     ParachuteFile, ScenarioFile, SpreadFile, StageFile, StartFile, StopFile, VehicleFile,
@@ -156,7 +156,7 @@ impl Scenario {
 /// Parses scenario text into the file structure (unknown keys and wrong types are errors that
 /// name the key).
 pub fn parse_file(text: &str) -> Result<ScenarioFile, ScenarioError> {
-    checks::file_size(text.len())?;
+    check_scenario_size(text.len() as u64)?;
     let de = toml::Deserializer::parse(text).map_err(|e| toml_error(text, &e))?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
