@@ -5,11 +5,13 @@
 
 pub mod about;
 pub mod analysis;
+pub mod api;
 pub mod ascent_panel;
 pub mod descent_panel;
 pub mod equations;
 pub mod import;
 pub mod inputs;
+pub mod lessons;
 pub mod montecarlo;
 pub mod state;
 pub mod ui;

@@ -98,6 +98,8 @@ pub struct AppState {
     pub descent_report: Option<crate::sim::descent::DescentReport>,
     /// The ascent's Δv budget (with a launch vehicle), computed once per run.
     pub delta_v_budget: Option<crate::sim::ascent::DeltaVBudget>,
+    /// Re-simulations so far (a page's `edla:update` event fires when it changes).
+    pub runs: u64,
     /// A Monte Carlo of the current scenario, in progress or done.
     pub monte_carlo: Option<super::montecarlo::McRun>,
     /// The number of runs the next Monte Carlo flies.
@@ -150,6 +152,7 @@ impl AppState {
             theory_report: None,
             descent_report: None,
             delta_v_budget: None,
+            runs: 0,
             monte_carlo: None,
             monte_carlo_runs: 500,
         };
@@ -314,6 +317,7 @@ impl AppState {
     /// coarse run is used when a full one would not fit in a frame.
     pub fn resimulate(&mut self, dragging: bool) {
         let t0 = Instant::now();
+        self.runs += 1;
         // A new run leaves the Monte Carlo of the old one.
         self.monte_carlo = None;
         match self.scenario_file().validate(None) {

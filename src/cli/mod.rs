@@ -10,6 +10,8 @@ use clap::{Args, Parser, Subcommand};
 use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
 
 mod ascent_summary;
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+mod figures;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod montecarlo;
 #[cfg(feature = "render")]
@@ -52,6 +54,10 @@ pub enum Command {
     /// Fly a scenario and draw the figure (globe, trajectory, plots) into a PNG, offscreen.
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
+    /// Render every figure the lessons use, and every preset's, into PNGs (the lecturer's
+    /// figure kit: one command rebuilds a course's slides).
+    #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+    Figures(figures::FiguresArgs),
     /// Open the interactive simulator in a window.
     #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
     App {
@@ -191,6 +197,8 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
         }
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
+        #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+        Command::Figures(a) => figures::run(&a),
         #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
         Command::App { query } => {
             let st = crate::app::url::state_from_query(&query);

@@ -160,7 +160,7 @@ fn parse_msaa(s: &str) -> Result<u32, String> {
     }
 }
 
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
+pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let err = || {
         format!(
             "{s:?}: expected WIDTHxHEIGHT in pixels, each side in [64, {MAX_SIDE_PX}] (e.g. 1600x900)"

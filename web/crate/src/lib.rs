@@ -2,9 +2,11 @@
 //! its state, gives it the browser's files and address bar, and exposes small hooks for the
 //! headless-browser test (`web/test/browser.mjs`).
 //!
-//! Exports: `start()`; `set_input(key, value)` (as if a slider moved); `metrics()` (JSON);
-//! `digest(query)` (the trajectory digest of a scenario, to compare with native); and
-//! `has_panicked()`.
+//! Exports: `start()`; the page API that `index.html` wraps as `window.edla` (`api_get`,
+//! `api_set`, `api_keys`, `api_outputs`, and the `edla:update` event after every run; see
+//! `web/API.md`); for the test harness `set_input(key, value)` (as if a slider moved),
+//! `metrics()` (JSON), `digest(query)` (the trajectory digest of a scenario, to compare with
+//! native) and `has_panicked()`.
 
 #![cfg(target_arch = "wasm32")]
 
@@ -163,6 +165,26 @@ struct WebApp {
     inner: EdlaApp<WebPlatform>,
     pending: Vec<(Input, f64)>,
     last_update_ms: f64,
+    /// The run whose `edla:update` event the page has been sent.
+    runs_announced: u64,
+}
+
+/// Sends the page `edla:update` with the outputs of the run now shown, once per run.
+fn announce_run(app: &mut WebApp) {
+    if app.runs_announced == app.inner.state.runs {
+        return;
+    }
+    app.runs_announced = app.inner.state.runs;
+    let detail = edla::app::api::outputs_json(&app.inner.state);
+    // Sent once the frame (or the `set`) that made the run has returned, so that a listener
+    // calling `edla.get` or `edla.set` finds the app free.
+    wasm_bindgen_futures::spawn_local(async move {
+        let init = web_sys::CustomEventInit::new();
+        init.set_detail(&js_sys::JSON::parse(&detail).unwrap_or(JsValue::NULL));
+        if let Ok(ev) = web_sys::CustomEvent::new_with_event_init_dict("edla:update", &init) {
+            let _ = window().dispatch_event(&ev);
+        }
+    });
 }
 
 fn set_prop(name: &str, value: &JsValue) {
@@ -183,6 +205,7 @@ impl eframe::App for WebApp {
         // surface until it is there).
         imagery::request(self.inner.state.current.world.planet.id, repaint);
         self.inner.ui(ui, frame);
+        announce_run(self);
         let t1 = window().performance().map_or(0.0, |p| p.now());
         if self.inner.frames == 1 {
             set_prop("__edla_first_frame_ms", &JsValue::from_f64(t1));
@@ -286,10 +309,57 @@ async fn start_inner() -> Result<(), JsValue> {
                     inner: EdlaApp::new(cc, state, platform),
                     pending: Vec::new(),
                     last_update_ms: 0.0,
+                    runs_announced: 0,
                 }))
             }),
         )
         .await
+}
+
+fn running_app<T>(f: impl FnOnce(&mut WebApp) -> Result<T, JsValue>) -> Result<T, JsValue> {
+    let runner = RUNNER
+        .with(|r| r.borrow().clone())
+        .ok_or("EDLA has not started yet")?;
+    let mut app = runner.app_mut::<WebApp>().ok_or("EDLA is not running")?;
+    f(&mut app)
+}
+
+/// `edla.get(key)`: an input's value, an output's or a word (`stop_reason`, …) of the run now
+/// shown; throws naming the key when there is none.
+#[wasm_bindgen]
+pub fn api_get(key: &str) -> Result<JsValue, JsValue> {
+    running_app(|app| match edla::app::api::get(&app.inner.state, key) {
+        Ok(edla::app::api::Value::Number(x)) => Ok(JsValue::from_f64(x)),
+        Ok(edla::app::api::Value::Text(t)) => Ok(JsValue::from_str(&t)),
+        Err(e) => Err(js_sys::Error::new(&e).into()),
+    })
+}
+
+/// `edla.set(key, value)`: sets an input (in its unit) and re-simulates at once, so a `get`
+/// right after reads the new run; throws naming the key and its range when the value is bad.
+#[wasm_bindgen]
+pub fn api_set(key: &str, value: f64) -> Result<(), JsValue> {
+    running_app(|app| {
+        edla::app::api::set(&mut app.inner.state, key, value)
+            .map_err(|e| JsValue::from(js_sys::Error::new(&e)))?;
+        app.last_update_ms = app.inner.state.last_update_ms;
+        announce_run(app);
+        Ok(())
+    })?;
+    repaint();
+    Ok(())
+}
+
+/// `edla.keys()`: the inputs (with units and ranges), outputs and words the API knows (JSON).
+#[wasm_bindgen]
+pub fn api_keys() -> String {
+    edla::app::api::keys_json()
+}
+
+/// `edla.outputs()`: every input and output of the run now shown (JSON; `null` where none).
+#[wasm_bindgen]
+pub fn api_outputs() -> Result<String, JsValue> {
+    running_app(|app| Ok(edla::app::api::outputs_json(&app.inner.state)))
 }
 
 /// Sets an input as if its slider moved (key as in the URL, e.g. `flight_path_deg`); the app
