@@ -115,7 +115,9 @@ fn the_lessons_manifest_is_sound_and_every_task_has_an_answer() {
     // A broken manifest is caught: an unknown output, a slider position out of range.
     let mut bad = m.clone();
     bad.lesson[0].task[0].output = "peak_g".into();
-    bad.lesson[0].task[1].at = -200.0;
+    bad.lesson[0].task[1]
+        .when
+        .insert("flight_path_deg".into(), -200.0);
     bad.lesson[0].sim[0].query.push_str("&view=sideways");
     let e = bad.check().join("\n");
     assert!(e.contains("\"peak_g\""), "{e}");

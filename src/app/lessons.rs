@@ -66,8 +66,8 @@ pub struct Sim {
     pub title: String,
 }
 
-/// A predict-then-check task: predict `output` with `input` at `at`, then move the slider
-/// there and compare.
+/// A predict-then-check task: predict `output` with the inputs at the values in `when`, then
+/// move the sliders there and compare.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Task {
@@ -75,10 +75,8 @@ pub struct Task {
     pub id: String,
     /// The simulator it uses.
     pub sim: String,
-    /// The input the student moves (a URL key).
-    pub input: String,
-    /// Where to move it (in the input's unit).
-    pub at: f64,
+    /// The inputs the student moves (URL keys) and where to (in their units).
+    pub when: std::collections::BTreeMap<String, f64>,
     /// What to predict (an API output key).
     pub output: String,
     /// A prediction within this many percent of the simulator's value is good.
@@ -129,25 +127,40 @@ impl Manifest {
         let Some(sim) = l.sim.iter().find(|s| s.id == t.sim) else {
             return vec![format!("task {}: no sim {:?}", t.id, t.sim)];
         };
-        let Some(input) = Input::by_key(&t.input) else {
-            return vec![format!("task {}: {:?} is not an input", t.id, t.input)];
-        };
-        if let Err(e) = input.spec().check(t.at) {
-            errors.push(format!("task {}: {e}", t.id));
+        if t.when.is_empty() {
+            errors.push(format!("task {}: `when` names no input", t.id));
+        }
+        for (key, &at) in &t.when {
+            match Input::by_key(key) {
+                None => errors.push(format!("task {}: {key:?} is not an input", t.id)),
+                Some(input) => {
+                    if let Err(e) = input.spec().check(at) {
+                        errors.push(format!("task {}: {e}", t.id));
+                    }
+                }
+            }
         }
         if !(t.good_percent > 0.0 && t.good_percent <= 100.0) {
             errors.push(format!("task {}: good_percent must be in (0, 100]", t.id));
         }
         // The answer must exist where the student is sent: fly it.
         let mut st = state_from_query(&sim.query);
-        if let Err(e) = api::set(&mut st, &t.input, t.at) {
-            errors.push(format!("task {}: {e}", t.id));
+        let place = t
+            .when
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        for (key, &at) in &t.when {
+            if let Err(e) = api::set(&mut st, key, at) {
+                errors.push(format!("task {}: {e}", t.id));
+            }
         }
         if let Err(e) = api::get(&st, &t.output) {
-            errors.push(format!("task {}: at {} = {}: {e}", t.id, t.input, t.at));
+            errors.push(format!("task {}: at {place}: {e}", t.id));
         }
         if let Some(e) = &st.error {
-            errors.push(format!("task {}: at {} = {}: {e}", t.id, t.input, t.at));
+            errors.push(format!("task {}: at {place}: {e}", t.id));
         }
         errors
     }

@@ -9,6 +9,7 @@ pub mod api;
 pub mod ascent_panel;
 pub mod descent_panel;
 pub mod equations;
+pub mod i18n;
 pub mod import;
 pub mod inputs;
 pub mod lessons;

@@ -100,6 +100,11 @@ pub struct AppState {
     pub delta_v_budget: Option<crate::sim::ascent::DeltaVBudget>,
     /// Re-simulations so far (a page's `edla:update` event fires when it changes).
     pub runs: u64,
+    /// The interface's language.
+    pub lang: super::i18n::Lang,
+    /// Open the controls panel at start (`controls=1`), close it (`0`); `None`: open unless
+    /// embedded or narrow.
+    pub controls: Option<bool>,
     /// A Monte Carlo of the current scenario, in progress or done.
     pub monte_carlo: Option<super::montecarlo::McRun>,
     /// The number of runs the next Monte Carlo flies.
@@ -153,6 +158,8 @@ impl AppState {
             descent_report: None,
             delta_v_budget: None,
             runs: 0,
+            lang: super::i18n::Lang::En,
+            controls: None,
             monte_carlo: None,
             monte_carlo_runs: 500,
         };

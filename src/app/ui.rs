@@ -36,6 +36,14 @@ pub trait Platform {
     fn take_import(&mut self) -> Option<(String, Result<String, String>)> {
         None
     }
+    /// Opens the lessons in `lang` (web: `lessons/<lang>/index.html` beside the app, in a new
+    /// tab). Returns a sentence for the status line.
+    fn open_lessons(&mut self, lang: super::i18n::Lang) -> String {
+        format!(
+            "the lessons are web pages: web/build.sh builds them into web/dist/lessons/{}/index.html",
+            lang.id()
+        )
+    }
     /// A file dropped on the page (web: read asynchronously, then handed back by
     /// [`Platform::take_import`]).
     #[cfg(target_arch = "wasm32")]
@@ -86,7 +94,9 @@ pub fn app_ui(
     handle_imports(ui, st, us, platform);
     let width = ui.available_width();
     let narrow = width < 760.0;
-    let panel_open = *us.panel_open.get_or_insert(!(narrow || st.embed));
+    let panel_open = *us
+        .panel_open
+        .get_or_insert(st.controls.unwrap_or(!(narrow || st.embed)));
 
     if !st.embed {
         egui::Panel::top("top_bar").show(ui, |ui| top_bar(ui, st, us, platform));
@@ -244,6 +254,23 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
         }
         ui.toggle_value(&mut us.about_open, "about")
             .on_hover_text("What EDLA is, the graphics it runs on, the sources of its maps");
+        let lang = st.lang;
+        if ui
+            .button(super::i18n::tr(lang, "lessons"))
+            .on_hover_text("One page per section of the notes, with the simulator in it and predict-then-check tasks")
+            .clicked()
+        {
+            us.status = platform.open_lessons(lang);
+        }
+        egui::ComboBox::from_id_salt("lang")
+            .selected_text(lang.name())
+            .show_ui(ui, |ui| {
+                for l in super::i18n::Lang::ALL {
+                    ui.selectable_value(&mut st.lang, l, l.name());
+                }
+            })
+            .response
+            .on_hover_text(super::i18n::tr(lang, "language"));
         ui.toggle_value(&mut us.equations_open, "equations")
             .on_hover_text("Show the equations of motion of the selected model, with each term's value at the cursor");
         if ui

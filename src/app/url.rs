@@ -13,8 +13,10 @@ use crate::sim::scenario::{PRESETS, preset};
 use crate::sim::world::PlanetModel;
 
 /// Keys other than the inputs.
-const OTHER_KEYS: [&str; 16] = [
+const OTHER_KEYS: [&str; 18] = [
     "preset",
+    "lang",
+    "controls",
     "planet",
     "model",
     "view",
@@ -109,6 +111,13 @@ pub fn state_from_query(query: &str) -> AppState {
                 Some(view) => s.view = view,
                 None => notices.push(bad("allowed: globe, plots, all")),
             },
+            "lang" => match super::i18n::Lang::parse(v) {
+                Some(l) => s.lang = l,
+                None => notices.push(bad(&format!(
+                    "allowed: {}",
+                    super::i18n::Lang::ALL.map(|l| l.id()).join(", ")
+                ))),
+            },
             "theme" => match v.as_str() {
                 "light" => s.theme = ThemeKind::Light,
                 "dark" => s.theme = ThemeKind::Dark,
@@ -145,6 +154,11 @@ pub fn state_from_query(query: &str) -> AppState {
             "plots" => match PlotKind::parse_list(v) {
                 Ok(p) => s.plots = p,
                 Err(e) => notices.push(format!("plots: {e}; ignored")),
+            },
+            "controls" => match v.as_str() {
+                "1" | "true" => s.controls = Some(true),
+                "0" | "false" => s.controls = Some(false),
+                _ => notices.push(bad("allowed: 0, 1")),
             },
             "embed" | "models" | "glide" | "theory" => match v.as_str() {
                 "1" | "true" => set_flag(&mut s, k, true),
@@ -242,6 +256,9 @@ pub fn query_of(s: &AppState) -> String {
     if s.theme == ThemeKind::Dark {
         parts.push("theme=dark".into());
     }
+    if s.lang != super::i18n::Lang::En {
+        parts.push(format!("lang={}", s.lang.id()));
+    }
     if s.colour_by != PathQuantity::Plain {
         parts.push(format!("colour={}", s.colour_by.id()));
     }
@@ -253,6 +270,9 @@ pub fn query_of(s: &AppState) -> String {
     }
     if s.embed {
         parts.push("embed=1".into());
+    }
+    if let Some(c) = s.controls {
+        parts.push(format!("controls={}", u8::from(c)));
     }
     if !s.show_models {
         parts.push("models=0".into());

@@ -13,6 +13,7 @@ import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { hostileImports } from './hostile.mjs';
+import { lessonChecks } from './lessons.mjs';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const WEB = join(HERE, '..');
@@ -439,6 +440,9 @@ async function main() {
     check(ready.length === 2 && ready.every(Boolean), 'embed example: both simulators running', `screenshot ${embedFile}`);
     check(errs.length === 0, 'embed example: no console errors', errs.join(' | '));
     await page.close();
+
+    // The lessons, in both languages: tasks answered through the pages, axe-core, screenshots.
+    await lessonChecks({ context, base: BASE, check, out: OUT, repo: ROOT });
   } finally {
     await cleanup();
   }

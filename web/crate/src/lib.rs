@@ -134,6 +134,14 @@ impl Platform for WebPlatform {
         pick().map_err(|e| format!("file picker: {e:?}"))
     }
 
+    fn open_lessons(&mut self, lang: edla::app::i18n::Lang) -> String {
+        let url = format!("./lessons/{}/index.html", lang.id());
+        match window().open_with_url_and_target(&url, "_blank") {
+            Ok(_) => format!("opened the lessons ({url})"),
+            Err(e) => format!("{url}: could not open: {e:?}"),
+        }
+    }
+
     fn take_import(&mut self) -> Option<(String, Result<String, String>)> {
         self.imports.borrow_mut().pop_front()
     }

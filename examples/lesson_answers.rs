@@ -1,0 +1,28 @@
+//! The simulator's answer to every lesson task, natively, as JSON (`{"lesson/task": value}`):
+//! the browser test compares the page's answers with these (the wasm build flies the same
+//! bits). `cargo run --example lesson_answers`.
+
+fn main() -> Result<(), String> {
+    let manifest = edla::app::lessons::Manifest::load()?;
+    let mut out = serde_json::Map::new();
+    for l in &manifest.lesson {
+        for t in &l.task {
+            let sim = l
+                .sim
+                .iter()
+                .find(|s| s.id == t.sim)
+                .ok_or(format!("{}: no sim {}", l.id, t.sim))?;
+            let mut st = edla::app::url::state_from_query(&sim.query);
+            for (k, v) in &t.when {
+                edla::app::api::set(&mut st, k, *v)?;
+            }
+            let v = match edla::app::api::get(&st, &t.output)? {
+                edla::app::api::Value::Number(x) => x,
+                edla::app::api::Value::Text(s) => return Err(format!("{}: {s}", t.output)),
+            };
+            out.insert(format!("{}/{}", l.id, t.id), v.into());
+        }
+    }
+    println!("{}", serde_json::Value::Object(out));
+    Ok(())
+}

@@ -1,0 +1,105 @@
+//! The app's languages: one table of user-facing strings per language (`i18n/en.toml`,
+//! `i18n/it.toml`, the `[app]` table; the lessons' strings are in the same files), chosen in
+//! the app's menu or by the URL (`lang=it`). A string missing from a language falls back to
+//! English; English has them all (the tests check it).
+
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+/// A language of the interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Lang {
+    /// English (the default, and the fallback).
+    #[default]
+    En,
+    /// Italian (the notes' course is taught in Turin).
+    It,
+}
+
+impl Lang {
+    /// Every language, in menu order.
+    pub const ALL: [Lang; 2] = [Lang::En, Lang::It];
+
+    /// The URL value and the table's file name (`en`, `it`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Lang::En => "en",
+            Lang::It => "it",
+        }
+    }
+
+    /// The language's own name (`English`, `Italiano`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Lang::En => "English",
+            Lang::It => "Italiano",
+        }
+    }
+
+    /// The language with URL value `id`.
+    pub fn parse(id: &str) -> Option<Lang> {
+        Self::ALL.into_iter().find(|l| l.id() == id)
+    }
+
+    fn source(self) -> &'static str {
+        match self {
+            Lang::En => include_str!("../../i18n/en.toml"),
+            Lang::It => include_str!("../../i18n/it.toml"),
+        }
+    }
+
+    /// The language's `[app]` strings, flattened to `section.key` (`inputs.flight_path_deg`).
+    pub fn table(self) -> &'static HashMap<String, String> {
+        static TABLES: [OnceLock<HashMap<String, String>>; 2] = [OnceLock::new(), OnceLock::new()];
+        TABLES[self as usize].get_or_init(|| {
+            let mut out = HashMap::new();
+            // The tables are compiled in and parsed by the tests: a broken one fails them.
+            if let Ok(v) = self.source().parse::<toml::Table>()
+                && let Some(toml::Value::Table(app)) = v.get("app")
+            {
+                flatten("", app, &mut out);
+            }
+            out
+        })
+    }
+}
+
+fn flatten(prefix: &str, t: &toml::Table, out: &mut HashMap<String, String>) {
+    for (k, v) in t {
+        let key = if prefix.is_empty() {
+            k.clone()
+        } else {
+            format!("{prefix}.{k}")
+        };
+        match v {
+            toml::Value::String(s) => {
+                out.insert(key, s.clone());
+            }
+            toml::Value::Table(t) => flatten(&key, t, out),
+            _ => {}
+        }
+    }
+}
+
+/// The string `key` of the `[app]` table in `lang`, in English where `lang` lacks it, the key
+/// itself where English does too (a test keeps that from happening).
+pub fn tr(lang: Lang, key: &'static str) -> &'static str {
+    translate(lang.table(), Lang::En.table(), key)
+}
+
+/// `key` from `table`, else from `english`, else the key itself: the fallback rule.
+pub fn translate<'a>(
+    table: &'a HashMap<String, String>,
+    english: &'a HashMap<String, String>,
+    key: &'a str,
+) -> &'a str {
+    table
+        .get(key)
+        .or_else(|| english.get(key))
+        .map_or(key, String::as_str)
+}
+
+/// The source text of a language's table (`i18n/<id>.toml`), for the tests and tools.
+pub fn source_of(lang: Lang) -> &'static str {
+    lang.source()
+}

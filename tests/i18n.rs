@@ -1,0 +1,116 @@
+//! The string tables (`i18n/<lang>.toml`): both parse, Italian has no key English lacks and
+//! lacks none of English's (a missing one would fall back to English, which the fallback test
+//! shows), every string a lesson names exists, and a `{name}` placeholder in English is in the
+//! translation too.
+
+use std::collections::{BTreeMap, HashMap};
+
+use edla::app::i18n::{Lang, source_of, tr, translate};
+use edla::app::lessons::{Block, Manifest};
+
+/// Every string of a table, flattened to `a.b.c`.
+fn strings(lang: Lang) -> BTreeMap<String, String> {
+    fn walk(prefix: &str, t: &toml::Table, out: &mut BTreeMap<String, String>) {
+        for (k, v) in t {
+            let key = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::String(s) => {
+                    out.insert(key, s.clone());
+                }
+                toml::Value::Table(t) => walk(&key, t, out),
+                other => panic!("{key} is {other:?}, not a string"),
+            }
+        }
+    }
+    let table: toml::Table = source_of(lang)
+        .parse()
+        .unwrap_or_else(|e| panic!("i18n/{}.toml: {e}", lang.id()));
+    let mut out = BTreeMap::new();
+    walk("", &table, &mut out);
+    out
+}
+
+fn placeholders(s: &str) -> Vec<&str> {
+    let mut v: Vec<&str> = s
+        .match_indices('{')
+        .filter_map(|(i, _)| s[i + 1..].find('}').map(|j| &s[i + 1..i + 1 + j]))
+        .filter(|p| p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+#[test]
+fn italian_has_exactly_the_english_keys_and_placeholders() {
+    let (en, it) = (strings(Lang::En), strings(Lang::It));
+    let extra: Vec<_> = it.keys().filter(|k| !en.contains_key(*k)).collect();
+    assert!(
+        extra.is_empty(),
+        "it.toml has keys en.toml lacks: {extra:?}"
+    );
+    let missing: Vec<_> = en.keys().filter(|k| !it.contains_key(*k)).collect();
+    assert!(
+        missing.is_empty(),
+        "it.toml lacks (they fall back to English): {missing:?}"
+    );
+    for (k, e) in &en {
+        assert_eq!(
+            placeholders(e),
+            placeholders(&it[k]),
+            "{k}: placeholders differ"
+        );
+        assert!(!it[k].trim().is_empty(), "{k}: empty in Italian");
+    }
+}
+
+#[test]
+fn a_missing_translation_falls_back_to_english() {
+    let en: HashMap<String, String> =
+        [("a".into(), "Lessons".into()), ("b".into(), "Check".into())].into();
+    let it: HashMap<String, String> = [("a".into(), "Lezioni".into())].into();
+    assert_eq!(translate(&it, &en, "a"), "Lezioni");
+    assert_eq!(translate(&it, &en, "b"), "Check");
+    assert_eq!(
+        translate(&it, &en, "c"),
+        "c",
+        "a key English lacks shows itself"
+    );
+    assert_eq!(tr(Lang::It, "lessons"), "Lezioni");
+    assert_eq!(tr(Lang::En, "lessons"), "Lessons");
+}
+
+#[test]
+fn every_string_a_lesson_names_is_in_english() {
+    let en = strings(Lang::En);
+    let m = Manifest::load().unwrap();
+    let mut missing = Vec::new();
+    for l in &m.lesson {
+        let mut need = vec!["title".to_string()];
+        for b in &l.content {
+            if let Block::Text(k) = b {
+                need.push(k.clone());
+            }
+        }
+        need.extend(l.sim.iter().map(|s| s.title.clone()));
+        need.extend(l.task.iter().map(|t| format!("task_{}", t.id)));
+        for k in need {
+            let key = format!("lessons.{}.{k}", l.id);
+            if !en.contains_key(&key) {
+                missing.push(key);
+            }
+        }
+        for t in &l.task {
+            for input in t.when.keys() {
+                let key = format!("lessons.common.inputs.{input}");
+                if !en.contains_key(&key) {
+                    missing.push(key);
+                }
+            }
+        }
+    }
+    assert!(missing.is_empty(), "i18n/en.toml lacks {missing:?}");
+}
