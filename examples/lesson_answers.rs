@@ -14,7 +14,7 @@ fn main() -> Result<(), String> {
                 .ok_or(format!("{}: no sim {}", l.id, t.sim))?;
             let mut st = edla::app::url::state_from_query(&sim.query);
             for (k, v) in &t.when {
-                edla::app::api::set(&mut st, k, *v)?;
+                edla::app::api::set_value(&mut st, k, &v.value())?;
             }
             let v = match edla::app::api::get(&st, &t.output)? {
                 edla::app::api::Value::Number(x) => x,

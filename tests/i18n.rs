@@ -34,11 +34,21 @@ fn strings(lang: Lang) -> BTreeMap<String, String> {
     out
 }
 
-fn placeholders(s: &str) -> Vec<&str> {
-    let mut v: Vec<&str> = s
+/// The `{name}`s of a string, outside its inline TeX `\( … \)` (whose braces are TeX's).
+fn placeholders(s: &str) -> Vec<String> {
+    let mut prose = String::new();
+    let mut rest = s;
+    while let Some(i) = rest.find("\\(") {
+        prose.push_str(&rest[..i]);
+        rest = rest[i..].find("\\)").map_or("", |j| &rest[i + j + 2..]);
+    }
+    prose.push_str(rest);
+    let s = prose.as_str();
+    let mut v: Vec<String> = s
         .match_indices('{')
         .filter_map(|(i, _)| s[i + 1..].find('}').map(|j| &s[i + 1..i + 1 + j]))
         .filter(|p| p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+        .map(str::to_string)
         .collect();
     v.sort_unstable();
     v
@@ -91,8 +101,15 @@ fn every_string_a_lesson_names_is_in_english() {
     for l in &m.lesson {
         let mut need = vec!["title".to_string()];
         for b in &l.content {
-            if let Block::Text(k) = b {
-                need.push(k.clone());
+            match b {
+                Block::Text(k) => need.push(k.clone()),
+                // An equation's words: {{key}}.
+                Block::Eq(tex) => need.extend(
+                    tex.split("{{")
+                        .skip(1)
+                        .filter_map(|p| p.split_once("}}").map(|(k, _)| k.to_string())),
+                ),
+                _ => {}
             }
         }
         need.extend(l.sim.iter().map(|s| s.title.clone()));

@@ -3,6 +3,7 @@
 //! panel's, and bad names and values get one-line errors that leave the state as it was.
 
 use edla::app::api::{self, OUTPUTS, Value};
+use edla::app::lessons::Setting;
 use edla::app::url::state_from_query;
 
 fn number(v: Result<Value, String>) -> f64 {
@@ -117,7 +118,7 @@ fn the_lessons_manifest_is_sound_and_every_task_has_an_answer() {
     bad.lesson[0].task[0].output = "peak_g".into();
     bad.lesson[0].task[1]
         .when
-        .insert("flight_path_deg".into(), -200.0);
+        .insert("flight_path_deg".into(), Setting::Number(-200.0));
     bad.lesson[0].sim[0].query.push_str("&view=sideways");
     let e = bad.check().join("\n");
     assert!(e.contains("\"peak_g\""), "{e}");

@@ -224,6 +224,41 @@ pub fn set(st: &mut AppState, key: &str, value: f64) -> Result<(), String> {
     Ok(())
 }
 
+/// Sets `key` to `value`: a number for an input ([`set`]), a word for `model` (rotating,
+/// non-rotating, flat) or `planet` (a planet's id); re-simulates. The error names the key and
+/// what it allows, and leaves the state as it was.
+pub fn set_value(st: &mut AppState, key: &str, value: &Value) -> Result<(), String> {
+    match (key, value) {
+        ("model", Value::Text(v)) => {
+            let m = crate::sim::world::PlanetModel::ALL
+                .into_iter()
+                .find(|m| m.id() == v)
+                .ok_or_else(|| format!("model = {v:?}: allowed rotating, non-rotating, flat"))?;
+            st.model = m;
+        }
+        ("planet", Value::Text(v)) => {
+            let p = crate::sim::planet::PLANETS
+                .iter()
+                .find(|p| p.id == v)
+                .ok_or_else(|| {
+                    format!(
+                        "planet = {v:?}: allowed {}",
+                        crate::sim::planet::PLANETS.map(|p| p.id).join(", ")
+                    )
+                })?;
+            st.planet = p.id.to_string();
+        }
+        (_, Value::Number(x)) => return set(st, key, *x),
+        (_, Value::Text(v)) => {
+            return Err(format!(
+                "{key} = {v:?}: a word is allowed only for model and planet; {key} takes a number"
+            ));
+        }
+    }
+    st.resimulate(false);
+    Ok(())
+}
+
 /// Every output's value now, as a JSON object (`null` where the run has none): what the
 /// `edla:update` event carries.
 pub fn outputs_json(st: &AppState) -> String {

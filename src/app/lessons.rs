@@ -75,12 +75,42 @@ pub struct Task {
     pub id: String,
     /// The simulator it uses.
     pub sim: String,
-    /// The inputs the student moves (URL keys) and where to (in their units).
-    pub when: std::collections::BTreeMap<String, f64>,
+    /// The inputs the student moves (URL keys) and where to: a number in the input's unit, or
+    /// a word for `model` and `planet`.
+    pub when: std::collections::BTreeMap<String, Setting>,
     /// What to predict (an API output key).
     pub output: String,
     /// A prediction within this many percent of the simulator's value is good.
     pub good_percent: f64,
+}
+
+/// Where a task puts an input: a number, or a word (`model = "flat"`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Setting {
+    /// A number in the input's unit.
+    Number(f64),
+    /// A word (`model`, `planet`).
+    Text(String),
+}
+
+impl Setting {
+    /// As the page API's value.
+    pub fn value(&self) -> api::Value {
+        match self {
+            Setting::Number(x) => api::Value::Number(*x),
+            Setting::Text(t) => api::Value::Text(t.clone()),
+        }
+    }
+}
+
+impl std::fmt::Display for Setting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Setting::Number(x) => write!(f, "{x}"),
+            Setting::Text(t) => write!(f, "{t:?}"),
+        }
+    }
 }
 
 impl Manifest {
@@ -130,14 +160,19 @@ impl Manifest {
         if t.when.is_empty() {
             errors.push(format!("task {}: `when` names no input", t.id));
         }
-        for (key, &at) in &t.when {
-            match Input::by_key(key) {
-                None => errors.push(format!("task {}: {key:?} is not an input", t.id)),
-                Some(input) => {
-                    if let Err(e) = input.spec().check(at) {
+        for (key, at) in &t.when {
+            match (Input::by_key(key), at) {
+                (Some(input), Setting::Number(x)) => {
+                    if let Err(e) = input.spec().check(*x) {
                         errors.push(format!("task {}: {e}", t.id));
                     }
                 }
+                (None, Setting::Text(_)) if key == "model" || key == "planet" => {}
+                _ => errors.push(format!(
+                    "task {}: {key} = {at}: allowed a slider's key with a number, or model or \
+                     planet with a word",
+                    t.id
+                )),
             }
         }
         if !(t.good_percent > 0.0 && t.good_percent <= 100.0) {
@@ -151,8 +186,8 @@ impl Manifest {
             .map(|(k, v)| format!("{k} = {v}"))
             .collect::<Vec<_>>()
             .join(", ");
-        for (key, &at) in &t.when {
-            if let Err(e) = api::set(&mut st, key, at) {
+        for (key, at) in &t.when {
+            if let Err(e) = api::set_value(&mut st, key, &at.value()) {
                 errors.push(format!("task {}: {e}", t.id));
             }
         }

@@ -85,7 +85,10 @@ function simBlock(lesson, sim, lang) {
 
 function block(lesson, b, lang) {
   if ('text' in b) return `<p>${prose(t(lang, lesson.id, b.text))}</p>`;
-  if ('eq' in b) return `<div class="equation" role="group" aria-label="${esc(t(lang, 'common', 'equation'))}">${tex(b.eq, true)}</div>`;
+  if ('eq' in b) {
+    const src = b.eq.replace(/\{\{(\w+)\}\}/g, (_, k) => t(lang, lesson.id, k));
+    return `<div class="equation" role="group" aria-label="${esc(t(lang, 'common', 'equation'))}">${tex(src, true)}</div>`;
+  }
   if ('sim' in b) return simBlock(lesson, lesson.sim.find((s) => s.id === b.sim), lang);
   if ('task' in b) return taskBlock(lesson, lesson.task.find((x) => x.id === b.task), lang);
   throw new Error(`lesson ${lesson.id}: unknown block ${JSON.stringify(b)}`);
@@ -140,7 +143,8 @@ for (const lang of LANGS) {
       prev && `<a href="${prev.id}.html" rel="prev">← ${esc(t(lang, 'common', 'previous'))}: ${esc(t(lang, prev.id, 'title'))}</a>`,
       next && `<a href="${next.id}.html" rel="next">${esc(t(lang, 'common', 'next'))}: ${esc(t(lang, next.id, 'title'))} →</a>`,
     ].filter(Boolean).join('\n    ');
-    const body = `<h1><span class="section">${esc(fill(t(lang, 'common', 'section'), { section: lesson.section }))}</span> ${esc(title)}</h1>
+    const section = lesson.section ? `<span class="section">${esc(fill(t(lang, 'common', 'section'), { section: lesson.section }))}</span> ` : '';
+    const body = `<h1>${section}${esc(title)}</h1>
 ${lesson.content.map((b) => block(lesson, b, lang)).join('\n')}`;
     writeFileSync(join(OUT, lang, `${lesson.id}.html`), page({ lang, title, body, nav, otherLangHref: (l) => `../${l}/${lesson.id}.html` }));
   });
@@ -170,4 +174,5 @@ for (const f of readdirSync(join(katexDist, 'fonts')).filter((f) => f.endsWith('
   copyFileSync(join(katexDist, 'fonts', f), join(OUT, 'katex', 'fonts', f));
 }
 console.log(`lessons: ${lessons.length} lessons × ${LANGS.length} languages into ${OUT}`);
-if (missing.length) console.log(`lessons: ${missing.length} strings fall back to English: ${missing.join(', ')}`);
+const fellBack = [...new Set(missing)];
+if (fellBack.length) console.log(`lessons: ${fellBack.length} strings fall back to English: ${fellBack.join(', ')}`);

@@ -34,14 +34,16 @@ for (const frame of document.querySelectorAll('iframe[data-sim]')) {
   })());
 }
 
-const near = (v, at) => Math.abs(v - at) <= Math.max(0.01 * Math.abs(at), 1e-9);
+const near = (v, at) => (typeof at === 'string' ? v === at : Math.abs(v - at) <= Math.max(0.01 * Math.abs(at), 1e-9));
+const shown = (v) => (typeof v === 'string' ? v : fmt(v));
 
 // Where a task's answer is defined: every input at the simulator's starting value (its URL
 // state, read once it runs, before a student can move anything), except those the task names.
 const starts = new Map();
 function conditions(simId, api, when) {
   if (!starts.has(simId)) {
-    starts.set(simId, Object.fromEntries(api.keys().inputs.map(({ key }) => [key, api.get(key)])));
+    const keys = [...api.keys().inputs.map(({ key }) => key), 'model', 'planet'];
+    starts.set(simId, Object.fromEntries(keys.map((key) => [key, api.get(key)])));
   }
   return { ...starts.get(simId), ...when };
 }
@@ -67,7 +69,7 @@ function setup(el) {
     if (!api) return show('waiting', [S.waiting]);
     const away = Object.entries(conditions(task.sim, api, task.when)).filter(([k, at]) => !near(api.get(k), at));
     if (away.length) {
-      const list = away.map(([k, at]) => fill(S.inputs[k] ?? `${k} = {value}`, { value: fmt(at) })).join(', ');
+      const list = away.map(([k, at]) => fill(S.inputs[k] ?? `${k} = {value}`, { value: shown(at) })).join(', ');
       return show('move', [fill(S.move_to, { list })]);
     }
     let value;

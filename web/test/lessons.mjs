@@ -24,7 +24,7 @@ async function waitState(task, want, ms = 20_000) {
 }
 
 export async function lessonChecks({ context, base, check, out, repo }) {
-  const manifest = JSON.parse(execFileSync('cargo', ['run', '-q', '--release', '--example', 'lesson_answers'], { cwd: repo, encoding: 'utf8' }));
+  const manifest = JSON.parse(execFileSync('cargo', ['run', '-q', '--example', 'lesson_answers'], { cwd: repo, encoding: 'utf8' }));
   const lessons = Object.keys(manifest).reduce((m, k) => { const [l, t] = k.split('/'); (m[l] ??= []).push(t); return m; }, {});
   for (const lang of ['en', 'it']) {
     for (const [id, tasks] of Object.entries(lessons)) {
@@ -69,9 +69,10 @@ export async function lessonChecks({ context, base, check, out, repo }) {
         await simFrame.evaluate((k) => {
           const e = window.edla;
           const v = e.get(k);
+          if (k === 'model') return e.set(k, v === 'rotating' ? 'non-rotating' : 'rotating');
           const { min, max } = e.keys().inputs.find((i) => i.key === k);
           const step = 0.1 * (max - min);
-          e.set(k, v + step <= max ? v + step : v - step);
+          return e.set(k, v + step <= max ? v + step : v - step);
         }, key);
         const moved = await waitState(task, ['move']);
         const ok = refused.state === 'invalid' && move.state === 'move' && ['good', 'off'].includes(compared.state)

@@ -343,12 +343,23 @@ pub fn api_get(key: &str) -> Result<JsValue, JsValue> {
     })
 }
 
-/// `edla.set(key, value)`: sets an input (in its unit) and re-simulates at once, so a `get`
-/// right after reads the new run; throws naming the key and its range when the value is bad.
+/// `edla.set(key, value)`: sets an input (a number, in its unit) or `model`/`planet` (a word)
+/// and re-simulates at once, so a `get` right after reads the new run; throws naming the key
+/// and what it allows when the value is bad.
 #[wasm_bindgen]
-pub fn api_set(key: &str, value: f64) -> Result<(), JsValue> {
+pub fn api_set(key: &str, value: JsValue) -> Result<(), JsValue> {
+    let value = match (value.as_string(), value.as_f64()) {
+        (Some(t), _) => edla::app::api::Value::Text(t),
+        (None, Some(x)) => edla::app::api::Value::Number(x),
+        (None, None) => {
+            return Err(js_sys::Error::new(&format!(
+                "{key}: the value must be a number or a word"
+            ))
+            .into());
+        }
+    };
     running_app(|app| {
-        edla::app::api::set(&mut app.inner.state, key, value)
+        edla::app::api::set_value(&mut app.inner.state, key, &value)
             .map_err(|e| JsValue::from(js_sys::Error::new(&e)))?;
         app.last_update_ms = app.inner.state.last_update_ms;
         announce_run(app);
