@@ -236,10 +236,12 @@ fn narrow_embed_collapses_the_panel() {
 /// kittest panics on a missing glyph instead of drawing tofu, so laying them all out checks it.
 #[test]
 fn every_text_the_app_shows_has_glyphs() {
-    let mut texts: Vec<String> = edla::app::inputs::INPUTS
+    // Every string of every language's table (Italian's accents and guillemets included).
+    let mut texts: Vec<String> = edla::app::i18n::Lang::ALL
         .iter()
-        .flat_map(|s| [s.help.to_string(), s.label.to_string(), s.unit.to_string()])
+        .flat_map(|l| l.table().values().cloned())
         .collect();
+    texts.extend(edla::app::inputs::INPUTS.iter().map(|s| s.unit.to_string()));
     texts.extend(edla::sim::PRESETS.iter().map(|p| p.scenario().description));
     for k in edla::render::plots::PlotKind::ALL {
         let (x, y) = k.axis_labels();
@@ -260,6 +262,15 @@ fn every_text_the_app_shows_has_glyphs() {
     h2.state_mut().st.theme = edla::render::ThemeKind::Dark;
     h2.run();
     assert!(h2.query_by_label_contains("Equations of motion").is_some());
+    // And in Italian.
+    let mut h3 = harness("fire-ii", [1400.0, 900.0]);
+    h3.state_mut().st.lang = edla::app::i18n::Lang::It;
+    h3.run();
+    assert!(
+        h3.query_by_label("Pianeta").is_some(),
+        "the panel in Italian"
+    );
+    assert!(h3.query_all_by_label("Angolo di volo (°)").next().is_some());
 }
 
 /// The theory toggle, the plots menu and the gliding-vs-ballistic overlay through their labels:

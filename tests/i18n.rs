@@ -89,8 +89,9 @@ fn a_missing_translation_falls_back_to_english() {
         "c",
         "a key English lacks shows itself"
     );
-    assert_eq!(tr(Lang::It, "lessons"), "Lezioni");
-    assert_eq!(tr(Lang::En, "lessons"), "Lessons");
+    assert_eq!(tr(Lang::It, "top.lessons"), "lezioni");
+    assert_eq!(tr(Lang::En, "top.lessons"), "lessons");
+    assert_eq!(tr(Lang::It, "no.such.key"), edla::app::i18n::MISSING);
 }
 
 #[test]
@@ -130,4 +131,75 @@ fn every_string_a_lesson_names_is_in_english() {
         }
     }
     assert!(missing.is_empty(), "i18n/en.toml lacks {missing:?}");
+}
+
+#[test]
+fn every_key_the_app_names_is_in_english() {
+    // The keys written in the app's code (any "section.key" literal of a table section), and
+    // those it builds: each input's label and help, each camera and path colour.
+    let en = edla::app::i18n::Lang::En.table();
+    let sections = [
+        "top",
+        "panel",
+        "summary",
+        "timeline",
+        "analysis",
+        "montecarlo",
+        "globe",
+        "plots",
+        "about",
+        "inputs",
+        "equations",
+        "ascent",
+        "descent",
+        "stop",
+        "events",
+    ];
+    let mut missing = Vec::new();
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/app");
+    for f in std::fs::read_dir(dir).unwrap() {
+        let path = f.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for lit in text.split('"').skip(1).step_by(2) {
+            let Some((section, rest)) = lit.split_once('.') else {
+                continue;
+            };
+            let key_like = !rest.is_empty()
+                && rest
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || "_-.".contains(c));
+            if sections.contains(&section)
+                && key_like
+                && !lit.ends_with('.')
+                && !en.contains_key(lit)
+            {
+                missing.push(format!("{}: {lit}", path.display()));
+            }
+        }
+    }
+    for i in edla::app::inputs::INPUTS {
+        for part in ["label", "help"] {
+            let k = format!("inputs.{}.{part}", i.key);
+            if !en.contains_key(&k) {
+                missing.push(k);
+            }
+        }
+    }
+    for c in edla::render::camera_control::CameraPreset::ALL {
+        for k in [
+            format!("globe.camera_{}", c.id()),
+            format!("globe.camera_{}_tip", c.id()),
+        ] {
+            if !en.contains_key(&k) {
+                missing.push(k);
+            }
+        }
+    }
+    for q in edla::render::path_colour::PathQuantity::ALL {
+        let k = format!("globe.colour_{}", q.id());
+        if !en.contains_key(&k) {
+            missing.push(k);
+        }
+    }
+    assert!(missing.is_empty(), "i18n/en.toml [app] lacks {missing:#?}");
 }

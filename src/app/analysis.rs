@@ -3,6 +3,7 @@
 
 use egui::RichText;
 
+use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::sim::compare::Outcome;
 
@@ -11,18 +12,19 @@ pub fn terms_at_cursor(ui: &mut egui::Ui, st: &AppState) {
     let Some(x) = st.current.sample_at(st.time_s) else {
         return;
     };
+    let l = st.lang;
     ui.add_space(6.0);
-    ui.label(RichText::new(format!("Size of each term at t = {:.1} s", x.t_s)).strong());
+    ui.label(RichText::new(trf(l, "analysis.terms", &[("t", &format!("{:.1}", x.t_s))])).strong());
     egui::Grid::new("terms_grid").striped(true).show(ui, |ui| {
         for (name, v) in [
-            ("lift L/m", x.terms.lift_m_s2),
-            ("drag D/m", x.terms.drag_m_s2),
-            ("gravity g", x.terms.gravity_m_s2),
-            ("centrifugal V²/r", x.terms.centrifugal_m_s2),
-            ("Coriolis 2ωV", x.terms.coriolis_m_s2),
-            ("transport ω²r cos φ", x.terms.transport_m_s2),
+            ("analysis.lift", x.terms.lift_m_s2),
+            ("analysis.drag", x.terms.drag_m_s2),
+            ("analysis.gravity", x.terms.gravity_m_s2),
+            ("analysis.centrifugal", x.terms.centrifugal_m_s2),
+            ("analysis.coriolis", x.terms.coriolis_m_s2),
+            ("analysis.transport", x.terms.transport_m_s2),
         ] {
-            ui.label(name);
+            ui.label(tr(l, name));
             ui.label(RichText::new(format!("{v:.3e} m/s²")).monospace());
             ui.end_row();
         }
@@ -35,8 +37,15 @@ pub fn theory_table(ui: &mut egui::Ui, st: &AppState) {
         return;
     };
     ui.add_space(6.0);
-    ui.label(RichText::new(format!("Closed form: {}", rep.label())).strong())
-        .on_hover_text(rep.assumptions);
+    ui.label(
+        RichText::new(trf(
+            st.lang,
+            "analysis.closed_form",
+            &[("name", &rep.label())],
+        ))
+        .strong(),
+    )
+    .on_hover_text(rep.assumptions);
     egui::Grid::new("theory_grid").striped(true).show(ui, |ui| {
         for r in &rep.rows {
             ui.label(&r.quantity);
@@ -57,17 +66,23 @@ pub fn comparison_table(ui: &mut egui::Ui, st: &AppState) {
     if st.variants.is_empty() {
         return;
     }
-    let current = Outcome::of("this run", &st.current);
+    let l = st.lang;
+    let current = Outcome::of(tr(l, "analysis.this_run"), &st.current);
     ui.add_space(6.0);
-    ui.label(RichText::new("Comparison (difference from this run)").strong())
-        .on_hover_text(
-            "The overlaid runs: the other models (1.4) and gliding against ballistic (2.8)",
-        );
+    ui.label(RichText::new(tr(l, "analysis.comparison")).strong())
+        .on_hover_text(tr(l, "analysis.comparison_tip"));
     egui::Grid::new("compare_grid")
         .striped(true)
         .show(ui, |ui| {
-            for h in ["run", "peak g", "q W/cm²", "Q J/cm²", "range km", "time s"] {
-                ui.label(RichText::new(h).small().strong());
+            for h in [
+                "analysis.run",
+                "analysis.peak_g",
+                "analysis.peak_q",
+                "analysis.heat_load",
+                "analysis.range",
+                "analysis.time",
+            ] {
+                ui.label(RichText::new(tr(l, h)).small().strong());
             }
             ui.end_row();
             ui.label(&current.label);

@@ -81,10 +81,26 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut HashMap<String, String>) {
     }
 }
 
-/// The string `key` of the `[app]` table in `lang`, in English where `lang` lacks it, the key
-/// itself where English does too (a test keeps that from happening).
-pub fn tr(lang: Lang, key: &'static str) -> &'static str {
-    translate(lang.table(), Lang::En.table(), key)
+/// Shown for a string no table has (the tests keep every key in English).
+pub const MISSING: &str = "⟨missing text⟩";
+
+/// The string `key` of the `[app]` table in `lang`, in English where `lang` lacks it
+/// ([`MISSING`] where English does too: a test keeps that from happening).
+pub fn tr(lang: Lang, key: &str) -> &'static str {
+    let (table, english): (&'static HashMap<String, String>, _) = (lang.table(), Lang::En.table());
+    table
+        .get(key)
+        .or_else(|| english.get(key))
+        .map_or(MISSING, String::as_str)
+}
+
+/// `tr` with each `{name}` replaced by its value in `vars`.
+pub fn trf(lang: Lang, key: &str, vars: &[(&str, &dyn std::fmt::Display)]) -> String {
+    let mut s = tr(lang, key).to_string();
+    for (name, value) in vars {
+        s = s.replace(&format!("{{{name}}}"), &value.to_string());
+    }
+    s
 }
 
 /// `key` from `table`, else from `english`, else the key itself: the fallback rule.

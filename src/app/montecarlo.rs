@@ -6,6 +6,7 @@
 use egui::RichText;
 use web_time::Instant;
 
+use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::render::{Figure, Theme};
 use crate::sim::dispersion::{Dispersions, MonteCarlo, RunResult, statistics};
@@ -33,9 +34,20 @@ pub struct McRun {
     pub mc: MonteCarlo,
     /// The runs flown so far, in order.
     pub results: Vec<RunResult>,
-    /// The panel's lines of results, computed once when the last run is in (sorting 10 000
-    /// values for percentiles has no place in every frame).
-    pub summary: Vec<String>,
+    /// The panel's results, computed once when the last run is in (sorting 10 000 values for
+    /// percentiles has no place in every frame).
+    pub summary: McSummary,
+}
+
+/// What the panel says of a finished Monte Carlo.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct McSummary {
+    /// Runs flown.
+    pub runs: usize,
+    /// Peak g's mean, σ and 99th percentile.
+    pub peak_g: Option<(f64, f64, f64)>,
+    /// The footprint ellipse's semi-axes (km) at the panel's σ.
+    pub footprint_km: Option<(f64, f64)>,
 }
 
 impl McRun {
@@ -57,7 +69,7 @@ impl AppState {
         self.monte_carlo = Some(McRun {
             mc: MonteCarlo::new(&self.scenario, d),
             results: Vec::new(),
-            summary: Vec::new(),
+            summary: McSummary::default(),
         });
         self.playing = false;
     }
@@ -108,26 +120,39 @@ impl AppState {
     }
 }
 
-/// The results' lines: peak g's mean, σ and 99th percentile, the footprint's axes.
-fn summary_lines(run: &McRun) -> Vec<String> {
-    let mut out = Vec::new();
+/// The results: peak g's mean, σ and 99th percentile, the footprint's axes.
+fn summary_lines(run: &McRun) -> McSummary {
     let g: Vec<f64> = run.results.iter().map(|r| r.outcome.values[0]).collect();
-    if let Some(s) = statistics(&g) {
-        out.push(format!(
-            "{} runs: peak g {:.2} ± {:.2} (p99 {:.2})",
-            run.results.len(),
-            s.mean,
-            s.std,
-            s.p99
+    McSummary {
+        runs: run.results.len(),
+        peak_g: statistics(&g).map(|s| (s.mean, s.std, s.p99)),
+        footprint_km: run
+            .mc
+            .footprint(&run.results, crate::sim::dispersion::FOOTPRINT_SIGMA)
+            .map(|f| (f.semi_major_km, f.semi_minor_km)),
+    }
+}
+
+/// The results' lines, in `l`.
+fn summary_text(s: &McSummary, l: super::i18n::Lang) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Some((mean, std, p99)) = s.peak_g {
+        out.push(trf(
+            l,
+            "montecarlo.peak_g",
+            &[
+                ("runs", &s.runs),
+                ("mean", &format!("{mean:.2}")),
+                ("std", &format!("{std:.2}")),
+                ("p99", &format!("{p99:.2}")),
+            ],
         ));
     }
-    if let Some(f) = run
-        .mc
-        .footprint(&run.results, crate::sim::dispersion::FOOTPRINT_SIGMA)
-    {
-        out.push(format!(
-            "footprint 3σ {:.1} × {:.1} km",
-            f.semi_major_km, f.semi_minor_km
+    if let Some((a, b)) = s.footprint_km {
+        out.push(trf(
+            l,
+            "montecarlo.footprint",
+            &[("a", &format!("{a:.1}")), ("b", &format!("{b:.1}"))],
         ));
     }
     out
@@ -135,19 +160,24 @@ fn summary_lines(run: &McRun) -> Vec<String> {
 
 /// The panel's Monte Carlo section: the number of runs, start, progress, cancel, the results.
 pub fn monte_carlo_panel(ui: &mut egui::Ui, st: &mut AppState) {
+    let l = st.lang;
     ui.add_space(6.0);
-    ui.label(RichText::new("Monte Carlo").strong())
-        .on_hover_text("Fly the scenario many times with its inputs dispersed (the file's [dispersions], or σ of 10 m/s, 0.1° in γ and ψ, 1 % in mass, 3 % in C_D and 5 % in density): where does it land, and how bad can the peak g get?");
+    ui.label(RichText::new(tr(l, "montecarlo.title")).strong())
+        .on_hover_text(tr(l, "montecarlo.title_tip"));
     let running = st.monte_carlo.as_ref().is_some_and(|r| !r.done());
     if running {
         let (n, total) = st
             .monte_carlo
             .as_ref()
             .map_or((0, 1), |r| (r.results.len(), r.mc.dispersions.runs));
-        ui.add(egui::ProgressBar::new(n as f32 / total as f32).text(format!("{n} / {total} runs")));
+        ui.add(egui::ProgressBar::new(n as f32 / total as f32).text(trf(
+            l,
+            "montecarlo.progress",
+            &[("n", &n), ("total", &total)],
+        )));
         if ui
-            .button("cancel")
-            .on_hover_text("Stop the Monte Carlo and go back to the single run")
+            .button(tr(l, "montecarlo.cancel"))
+            .on_hover_text(tr(l, "montecarlo.cancel_tip"))
             .clicked()
         {
             st.cancel_monte_carlo();
@@ -160,22 +190,22 @@ pub fn monte_carlo_panel(ui: &mut egui::Ui, st: &mut AppState) {
                 .range(10..=MAX_APP_RUNS)
                 .speed(10.0),
         )
-        .on_hover_text(format!("Number of runs (10 to {MAX_APP_RUNS}); each draws its inputs from its own random stream of the seed, so a run is the same every time"));
+        .on_hover_text(trf(l, "montecarlo.runs_tip", &[("max", &MAX_APP_RUNS)]));
         if ui
-            .button("run dispersed")
-            .on_hover_text("Start the Monte Carlo (a slice of runs per frame: the page keeps answering)")
+            .button(tr(l, "montecarlo.start"))
+            .on_hover_text(tr(l, "montecarlo.start_tip"))
             .clicked()
         {
             st.start_monte_carlo(st.monte_carlo_runs);
         }
     });
     if let Some(run) = &st.monte_carlo {
-        for line in &run.summary {
+        for line in summary_text(&run.summary, l) {
             ui.label(line);
         }
         if ui
-            .button("back to the run")
-            .on_hover_text("Show the single run again")
+            .button(tr(l, "montecarlo.back"))
+            .on_hover_text(tr(l, "montecarlo.back_tip"))
             .clicked()
         {
             st.cancel_monte_carlo();

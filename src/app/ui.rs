@@ -6,6 +6,7 @@ use egui::{Color32, RichText};
 
 use super::analysis::{comparison_table, terms_at_cursor, theory_table};
 use super::equations::equations_ui;
+use super::i18n::{tr, trf};
 use super::inputs::Input;
 use super::state::AppState;
 use super::url::query_of;
@@ -132,13 +133,13 @@ pub fn app_ui(
     egui::CentralPanel::default().show(ui, |ui| {
         if st.embed || narrow {
             let label = if panel_open {
-                "hide controls"
+                "panel.hide_controls"
             } else {
-                "show controls"
+                "panel.show_controls"
             };
             if ui
-                .small_button(label)
-                .on_hover_text("Show or hide the scenario panel")
+                .small_button(tr(st.lang, label))
+                .on_hover_text(tr(st.lang, "panel.controls_tip"))
                 .clicked()
             {
                 us.panel_open = Some(!panel_open);
@@ -221,18 +222,20 @@ fn import(st: &mut AppState, name: &str, text: &str) -> String {
 }
 
 fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mut dyn Platform) {
+    let l = st.lang;
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("EDLA").strong().size(18.0))
-            .on_hover_text("Entry, Descent, Landing and Ascent: a teaching simulator");
+            .on_hover_text(tr(l, "top.app_tip"));
         ui.separator();
         let mut view = st.view;
-        ui.label("View");
+        ui.label(tr(l, "top.view"));
         for (v, name, tip) in [
-            (View::All, "all", "Globe and plots"),
-            (View::Globe, "globe", "The globe alone"),
-            (View::Plots, "plots", "The plots alone"),
+            (View::All, "top.view_all", "top.view_all_tip"),
+            (View::Globe, "top.view_globe", "top.view_globe_tip"),
+            (View::Plots, "top.view_plots", "top.view_plots_tip"),
         ] {
-            ui.selectable_value(&mut view, v, name).on_hover_text(tip);
+            ui.selectable_value(&mut view, v, tr(l, name))
+                .on_hover_text(tr(l, tip));
         }
         if view != st.view {
             st.view = view;
@@ -241,8 +244,15 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
         ui.separator();
         let dark = st.theme == ThemeKind::Dark;
         if ui
-            .button(if dark { "light theme" } else { "dark theme" })
-            .on_hover_text("Switch the colour theme (light is the figure theme for lecture notes)")
+            .button(tr(
+                l,
+                if dark {
+                    "top.light_theme"
+                } else {
+                    "top.dark_theme"
+                },
+            ))
+            .on_hover_text(tr(l, "top.theme_tip"))
             .clicked()
         {
             st.theme = if dark {
@@ -252,42 +262,45 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
             };
             st.rebuild_figure();
         }
-        ui.toggle_value(&mut us.about_open, "about")
-            .on_hover_text("What EDLA is, the graphics it runs on, the sources of its maps");
-        let lang = st.lang;
+        ui.toggle_value(&mut us.about_open, tr(l, "top.about"))
+            .on_hover_text(tr(l, "top.about_tip"));
         if ui
-            .button(super::i18n::tr(lang, "lessons"))
-            .on_hover_text("One page per section of the notes, with the simulator in it and predict-then-check tasks")
+            .button(tr(l, "top.lessons"))
+            .on_hover_text(tr(l, "top.lessons_tip"))
             .clicked()
         {
-            us.status = platform.open_lessons(lang);
+            us.status = platform.open_lessons(l);
         }
         egui::ComboBox::from_id_salt("lang")
-            .selected_text(lang.name())
+            .selected_text(l.name())
             .show_ui(ui, |ui| {
                 for l in super::i18n::Lang::ALL {
                     ui.selectable_value(&mut st.lang, l, l.name());
                 }
             })
             .response
-            .on_hover_text(super::i18n::tr(lang, "language"));
-        ui.toggle_value(&mut us.equations_open, "equations")
-            .on_hover_text("Show the equations of motion of the selected model, with each term's value at the cursor");
+            .on_hover_text(tr(l, "language"));
+        ui.toggle_value(&mut us.equations_open, tr(l, "top.equations"))
+            .on_hover_text(tr(l, "top.equations_tip"));
         if ui
-            .toggle_value(&mut st.theory, "theory")
-            .on_hover_text("Overlay the closed form that applies (dotted): Allen–Eggers for a ballistic entry, the equilibrium glide for a lifting one, with its difference from the numbers")
+            .toggle_value(&mut st.theory, tr(l, "top.theory"))
+            .on_hover_text(tr(l, "top.theory_tip"))
             .changed()
         {
             st.rebuild_figure();
         }
-        ui.menu_button("choose plots", |ui| {
+        ui.menu_button(tr(l, "top.choose_plots"), |ui| {
             let mut changed = false;
             let mut plots = st.effective_plots();
             for k in PlotKind::ALL {
                 let mut on = plots.contains(&k);
                 if ui
                     .checkbox(&mut on, k.title())
-                    .on_hover_text(format!("{} against {}", k.axis_labels().1, k.axis_labels().0))
+                    .on_hover_text(trf(
+                        l,
+                        "top.plot_tip",
+                        &[("y", &k.axis_labels().1), ("x", &k.axis_labels().0)],
+                    ))
                     .changed()
                 {
                     if on && plots.len() < crate::render::plots::MAX_PLOTS {
@@ -300,24 +313,35 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
                 }
             }
             if ui
-                .button("the run's defaults")
-                .on_hover_text("An entry's four plots, or a descent's (altitude, descent rate, loads; or thrust and propellant for a powered descent)")
+                .button(tr(l, "top.run_defaults"))
+                .on_hover_text(tr(l, "top.run_defaults_tip"))
                 .clicked()
             {
                 st.plots.clear();
                 changed = true;
             }
-            ui.label(RichText::new(format!("1 to {} plots", crate::render::plots::MAX_PLOTS)).small());
+            ui.label(
+                RichText::new(trf(
+                    l,
+                    "top.plots_count",
+                    &[("n", &crate::render::plots::MAX_PLOTS)],
+                ))
+                .small(),
+            );
             if changed {
                 st.rebuild_figure();
             }
         })
         .response
-        .on_hover_text(format!("Choose the plots (1 to {})", crate::render::plots::MAX_PLOTS));
+        .on_hover_text(trf(
+            l,
+            "top.choose_plots_tip",
+            &[("n", &crate::render::plots::MAX_PLOTS)],
+        ));
         let mut log_time = st.effective_log_time();
         if ui
-            .toggle_value(&mut log_time, "log time")
-            .on_hover_text("Time plots on a log time axis: the entry's minute and the hour under a canopy both readable (on by default for a parachute descent)")
+            .toggle_value(&mut log_time, tr(l, "top.log_time"))
+            .on_hover_text(tr(l, "top.log_time_tip"))
             .changed()
         {
             st.log_time = Some(log_time);
@@ -325,18 +349,18 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
         }
         ui.separator();
         if ui
-            .button("PNG")
-            .on_hover_text("Export the current figure as a PNG image (1600×900)")
+            .button(tr(l, "top.png"))
+            .on_hover_text(tr(l, "top.png_tip"))
             .clicked()
         {
             us.status = match platform.render_png(st) {
                 Ok(png) => platform.save(&format!("edla-{}.png", st.preset_id), &png, "image/png"),
-                Err(e) => format!("PNG export failed: {e}"),
+                Err(e) => trf(l, "top.png_failed", &[("error", &e)]),
             };
         }
         if ui
-            .button("CSV")
-            .on_hover_text("Export the trajectory samples as CSV (units in the column names)")
+            .button(tr(l, "top.csv"))
+            .on_hover_text(tr(l, "top.csv_tip"))
             .clicked()
         {
             us.status = platform.save(
@@ -346,8 +370,8 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
             );
         }
         if ui
-            .button("TOML")
-            .on_hover_text("Export the scenario (with your changes) as a scenario file")
+            .button(tr(l, "top.toml"))
+            .on_hover_text(tr(l, "top.toml_tip"))
             .clicked()
         {
             us.status = platform.save(
@@ -357,8 +381,8 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
             );
         }
         if ui
-            .button("Import…")
-            .on_hover_text("Load a scenario file (TOML); you can also drop one on the window")
+            .button(tr(l, "top.import"))
+            .on_hover_text(tr(l, "top.import_tip"))
             .clicked()
             && let Err(e) = platform.pick_toml()
         {
@@ -372,9 +396,10 @@ fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mu
 }
 
 fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
-    ui.heading("Scenario");
+    let l = st.lang;
+    ui.heading(tr(l, "panel.scenario"));
     let mut preset_id = st.preset_id.clone();
-    egui::ComboBox::from_label("Preset")
+    egui::ComboBox::from_label(tr(l, "panel.preset"))
         .selected_text(&preset_id)
         .show_ui(ui, |ui| {
             for p in PRESETS {
@@ -382,13 +407,13 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             }
         })
         .response
-        .on_hover_text("A built-in scenario: FIRE II, Apollo, Stardust, Shuttle, Mars Pathfinder, the Allen–Eggers world");
+        .on_hover_text(tr(l, "panel.preset_tip"));
     if preset_id != st.preset_id {
         st.load_preset(&preset_id);
     }
     let mut changed = false;
     let mut planet = st.planet.clone();
-    egui::ComboBox::from_label("Planet")
+    egui::ComboBox::from_label(tr(l, "panel.planet"))
         .selected_text(&planet)
         .show_ui(ui, |ui| {
             for p in PLANETS {
@@ -396,26 +421,22 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             }
         })
         .response
-        .on_hover_text("The planet: radius, gravity μ, rotation ω and its default atmosphere");
+        .on_hover_text(tr(l, "panel.planet_tip"));
     if planet != st.planet {
         st.planet = planet;
         changed = true;
     }
     ui.horizontal(|ui| {
-        ui.label("Model").on_hover_text(
-            "The form of the equations: the full system or the lecture notes' particular cases",
-        );
+        ui.label(tr(l, "panel.model"))
+            .on_hover_text(tr(l, "panel.model_tip"));
         for (m, tip) in [
-            (
-                PlanetModel::Rotating,
-                "Spherical planet rotating at ω (Coriolis and centrifugal terms)",
-            ),
-            (PlanetModel::NonRotating, "Spherical planet with ω = 0"),
-            (PlanetModel::Flat, "Flat, non-rotating planet: no V²/r"),
+            (PlanetModel::Rotating, "panel.model_rotating_tip"),
+            (PlanetModel::NonRotating, "panel.model_non_rotating_tip"),
+            (PlanetModel::Flat, "panel.model_flat_tip"),
         ] {
             if ui
                 .radio_value(&mut st.model, m, m.id())
-                .on_hover_text(tip)
+                .on_hover_text(tr(l, tip))
                 .changed()
             {
                 changed = true;
@@ -432,10 +453,10 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         let mut v = st.input(i);
         let title = format!(
             "{} ({})",
-            s.label,
+            i.label(l),
             if s.unit.is_empty() { "-" } else { s.unit }
         );
-        ui.label(&title).on_hover_text(s.help);
+        ui.label(&title).on_hover_text(i.help(l));
         ui.spacing_mut().slider_width = (ui.available_width() - 80.0).max(60.0);
         let r = ui
             .add(
@@ -443,7 +464,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
                     .logarithmic(s.logarithmic)
                     .max_decimals(6),
             )
-            .on_hover_text(s.help);
+            .on_hover_text(i.help(l));
         // The slider carries the label for screen readers and keyboard users.
         r.widget_info(|| egui::WidgetInfo::slider(true, v, &title));
         // Ignore the slider's own re-rounding of a value nobody moved.
@@ -458,45 +479,49 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
     }
     let bv = &st.scenario.world.vehicle;
     ui.label(
-        RichText::new(format!(
-            "mass {:.1} kg · C_D {:.3} · S {:.3} m²",
-            bv.mass_kg,
-            bv.drag_coefficient(20.0),
-            bv.reference_area_m2
+        RichText::new(trf(
+            l,
+            "panel.vehicle",
+            &[
+                ("mass", &format!("{:.1}", bv.mass_kg)),
+                ("cd", &format!("{:.3}", bv.drag_coefficient(20.0))),
+                ("area", &format!("{:.3}", bv.reference_area_m2)),
+            ],
         ))
         .small(),
     )
-    .on_hover_text(
-        "β = m / (C_D S): the mass follows the ballistic coefficient, C_D and S stay the preset's",
-    );
+    .on_hover_text(tr(l, "panel.vehicle_tip"));
     if let Some(e) = &st.error {
-        ui.colored_label(Color32::from_rgb(200, 30, 30), format!("error: {e}"));
+        ui.colored_label(
+            Color32::from_rgb(200, 30, 30),
+            trf(l, "panel.error", &[("error", e)]),
+        );
     }
     ui.add_space(6.0);
-    ui.label(RichText::new("Compare").strong());
+    ui.label(RichText::new(tr(l, "panel.compare")).strong());
     if ui
-        .checkbox(&mut st.show_models, "other models (dashed)")
-        .on_hover_text("Overlay the same scenario flown with the other forms of the equations")
+        .checkbox(&mut st.show_models, tr(l, "panel.other_models"))
+        .on_hover_text(tr(l, "panel.other_models_tip"))
         .changed()
     {
         changed = true;
     }
     if ui
-        .checkbox(&mut st.show_glide, "gliding vs ballistic (dashed)")
-        .on_hover_text("Overlay the other side of the notes' 2.8: the ballistic version of a lifting vehicle (L/D = 0), or a gliding version of a ballistic one (L/D = 0.3, lift up). The table is in the equations panel.")
+        .checkbox(&mut st.show_glide, tr(l, "panel.glide"))
+        .on_hover_text(tr(l, "panel.glide_tip"))
         .changed()
     {
         changed = true;
     }
     ui.horizontal(|ui| {
         if ui
-            .button("pin this run")
-            .on_hover_text("Keep the current run on the plots to compare with the next ones")
+            .button(tr(l, "panel.pin"))
+            .on_hover_text(tr(l, "panel.pin_tip"))
             .clicked()
         {
             st.pin();
         }
-        if st.pinned.is_some() && ui.button("unpin").clicked() {
+        if st.pinned.is_some() && ui.button(tr(l, "panel.unpin")).clicked() {
             st.unpin();
         }
     });
@@ -509,63 +534,156 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
     }
     ui.add_space(6.0);
     ui.label(
-        RichText::new(format!(
-            "re-simulation + figure: {:.2} ms{}",
-            st.last_update_ms,
+        RichText::new(trf(
+            l,
             if st.coarse {
-                " (coarse while dragging)"
+                "panel.timing_coarse"
             } else {
-                ""
-            }
+                "panel.timing"
+            },
+            &[("ms", &format!("{:.2}", st.last_update_ms))],
         ))
         .small(),
     );
 }
 
 fn summary_strip(ui: &mut egui::Ui, st: &AppState) {
+    let l = st.lang;
     let s = &st.current.summary;
     if st.current.world.ascent.is_some() {
         ui.horizontal_wrapped(|ui| {
             super::ascent_panel::ascent_summary(ui, st);
-            ui.label(format!("stop: {}", st.current.stop_reason.describe()))
-                .on_hover_text("Why the run ended");
+            ui.label(trf(
+                l,
+                "summary.stop",
+                &[("reason", &st.current.stop_reason.describe())],
+            ))
+            .on_hover_text(tr(l, "summary.stop_tip"));
         });
         return;
     }
     ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new(format!("peak {:.1} g", s.peak_deceleration.value)).strong())
-            .on_hover_text(format!("Peak sensed deceleration |D + L| / g0 at {:.1} km, {:.2} km/s. Allen–Eggers: a_max = V_E² sin|γ| / (2 e H)", m_to_km(s.peak_deceleration.alt_m), m_to_km(s.peak_deceleration.speed_m_s)));
+        ui.label(
+            RichText::new(trf(
+                l,
+                "summary.peak_g",
+                &[("g", &format!("{:.1}", s.peak_deceleration.value))],
+            ))
+            .strong(),
+        )
+        .on_hover_text(trf(
+            l,
+            "summary.peak_g_tip",
+            &[
+                ("alt", &format!("{:.1}", m_to_km(s.peak_deceleration.alt_m))),
+                (
+                    "speed",
+                    &format!("{:.2}", m_to_km(s.peak_deceleration.speed_m_s)),
+                ),
+            ],
+        ));
         ui.separator();
-        ui.label(RichText::new(format!("peak {:.0} W/cm²", w_m2_to_w_cm2(s.peak_heat_flux.value))).strong())
-            .on_hover_text(format!("Peak stagnation-point convective heat flux (Sutton–Graves q = k √(ρ/R_n) V³) at {:.1} km", m_to_km(s.peak_heat_flux.alt_m)));
+        ui.label(
+            RichText::new(trf(
+                l,
+                "summary.peak_q",
+                &[(
+                    "q",
+                    &format!("{:.0}", w_m2_to_w_cm2(s.peak_heat_flux.value)),
+                )],
+            ))
+            .strong(),
+        )
+        .on_hover_text(trf(
+            l,
+            "summary.peak_q_tip",
+            &[("alt", &format!("{:.1}", m_to_km(s.peak_heat_flux.alt_m)))],
+        ));
         ui.separator();
-        ui.label(RichText::new(format!("heat load {:.0} J/cm²", j_m2_to_j_cm2(s.heat_load_j_m2))).strong()).on_hover_text("Integrated stagnation-point heat load Q = ∫ q dt");
+        ui.label(
+            RichText::new(trf(
+                l,
+                "summary.heat_load",
+                &[("q", &format!("{:.0}", j_m2_to_j_cm2(s.heat_load_j_m2)))],
+            ))
+            .strong(),
+        )
+        .on_hover_text(tr(l, "summary.heat_load_tip"));
         ui.separator();
-        ui.label(RichText::new(format!("peak dyn. pressure {:.1} kPa", s.peak_dynamic_pressure.value / 1e3)).strong()).on_hover_text("Peak dynamic pressure ½ρV²");
+        ui.label(
+            RichText::new(trf(
+                l,
+                "summary.peak_dynamic_pressure",
+                &[("p", &format!("{:.1}", s.peak_dynamic_pressure.value / 1e3))],
+            ))
+            .strong(),
+        )
+        .on_hover_text(tr(l, "summary.peak_dynamic_pressure_tip"));
         ui.separator();
         if let Some(r) = &st.descent_report {
             if let Some(td) = &r.touchdown {
-                ui.label(RichText::new(format!("touchdown {:.2} m/s at {:.0} s", td.speed_m_s, td.t_s)).strong())
-                    .on_hover_text(format!("Speed at the ground: {:.2} m/s down, {:.2} m/s across, at {}", td.vertical_speed_m_s, td.horizontal_speed_m_s, crate::render::scene::coordinates(td.lat_rad, td.lon_rad)));
+                ui.label(
+                    RichText::new(trf(
+                        l,
+                        "summary.touchdown",
+                        &[
+                            ("v", &format!("{:.2}", td.speed_m_s)),
+                            ("t", &format!("{:.0}", td.t_s)),
+                        ],
+                    ))
+                    .strong(),
+                )
+                .on_hover_text(trf(
+                    l,
+                    "summary.touchdown_tip",
+                    &[
+                        ("down", &format!("{:.2}", td.vertical_speed_m_s)),
+                        ("across", &format!("{:.2}", td.horizontal_speed_m_s)),
+                        (
+                            "place",
+                            &crate::render::scene::coordinates(td.lat_rad, td.lon_rad),
+                        ),
+                    ],
+                ));
                 ui.separator();
             }
             if let Some(e) = &r.engine {
-                ui.label(RichText::new(format!("propellant {:.0} kg used, Δv {:.0} m/s", e.propellant_used_kg, e.delta_v_m_s)).strong())
-                    .on_hover_text("Propellant burnt by the descent engine and the Δv spent, ∫ T/m dt = Isp g0 ln(m0/m1)");
+                ui.label(
+                    RichText::new(trf(
+                        l,
+                        "summary.propellant",
+                        &[
+                            ("kg", &format!("{:.0}", e.propellant_used_kg)),
+                            ("dv", &format!("{:.0}", e.delta_v_m_s)),
+                        ],
+                    ))
+                    .strong(),
+                )
+                .on_hover_text(tr(l, "summary.propellant_tip"));
                 ui.separator();
             }
         }
-        ui.label(format!("stop: {}", st.current.stop_reason.describe())).on_hover_text("Why the run ended");
+        ui.label(trf(
+            l,
+            "summary.stop",
+            &[("reason", &st.current.stop_reason.describe())],
+        ))
+        .on_hover_text(tr(l, "summary.stop_tip"));
     });
 }
 
 fn timeline(ui: &mut egui::Ui, st: &mut AppState) {
     let end = st.current.summary.final_sample.t_s;
     ui.horizontal(|ui| {
-        let label = if st.playing { "pause" } else { "play" };
+        let l = st.lang;
+        let label = if st.playing {
+            "timeline.pause"
+        } else {
+            "timeline.play"
+        };
         if ui
-            .button(label)
-            .on_hover_text("Play the flight in time (the vehicle marker moves on the globe)")
+            .button(tr(l, label))
+            .on_hover_text(tr(l, "timeline.play_tip"))
             .clicked()
         {
             if !st.playing && st.time_s >= end {
@@ -582,16 +700,16 @@ fn timeline(ui: &mut egui::Ui, st: &mut AppState) {
                 }
             })
             .response
-            .on_hover_text("Playback speed: simulated seconds per second");
+            .on_hover_text(tr(l, "timeline.speed_tip"));
         let mut t = st.time_s;
         ui.spacing_mut().slider_width = (ui.available_width() - 140.0).max(80.0);
         if ui
             .add(
                 egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
-                    .text("time (s)")
+                    .text(tr(l, "timeline.time"))
                     .max_decimals(1),
             )
-            .on_hover_text("Scrub through the flight")
+            .on_hover_text(tr(l, "timeline.time_tip"))
             .changed()
             // Not the slider's own rounding to 0.1 s of a time set elsewhere (an event button).
             && (t - (st.time_s * 10.0).round() / 10.0).abs() > 1e-9

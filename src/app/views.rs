@@ -2,6 +2,7 @@
 
 use egui::{Pos2, Rect, Sense, Vec2};
 
+use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::render::View;
 use crate::render::camera_control::CameraPreset;
@@ -62,9 +63,7 @@ fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
             ui.make_persistent_id("globe"),
             Sense::click_and_drag(),
         )
-        .on_hover_text(
-            "Drag to turn the planet, scroll or pinch to zoom towards the pointer, double-click to reset the view",
-        );
+        .on_hover_text(tr(st.lang, "globe.tip"));
     let origin = glam::Vec2::new(rect.min.x, rect.min.y);
     let size = glam::Vec2::new(rect.width(), rect.height().max(1.0));
     if r.double_clicked() {
@@ -135,53 +134,63 @@ fn camera_buttons(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
         .corner_radius(4.0)
         .inner_margin(4.0);
     panel.show(&mut child, |ui| {
-    ui.horizontal_wrapped(|ui| {
-        ui.label("camera");
-        for p in CameraPreset::ALL {
-            let on = st.camera_preset == p && st.camera_follows;
-            if ui
-                .selectable_label(on, p.id())
-                .on_hover_text(p.description())
-                .clicked()
-            {
-                st.camera_preset = p;
-                st.camera_follows = true;
+        ui.horizontal_wrapped(|ui| {
+            let l = st.lang;
+            ui.label(tr(l, "globe.camera"));
+            for p in CameraPreset::ALL {
+                let on = st.camera_preset == p && st.camera_follows;
+                if ui
+                    .selectable_label(on, tr(l, &format!("globe.camera_{}", p.id())))
+                    .on_hover_text(tr(l, &format!("globe.camera_{}_tip", p.id())))
+                    .clicked()
+                {
+                    st.camera_preset = p;
+                    st.camera_follows = true;
+                    rebuild = true;
+                }
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            let mut colour = st.colour_by;
+            egui::ComboBox::from_id_salt("path_colour")
+                .selected_text(trf(
+                    st.lang,
+                    "globe.colour",
+                    &[(
+                        "quantity",
+                        &tr(st.lang, &format!("globe.colour_{}", colour.id())),
+                    )],
+                ))
+                .show_ui(ui, |ui| {
+                    for q in PathQuantity::ALL {
+                        ui.selectable_value(
+                            &mut colour,
+                            q,
+                            tr(st.lang, &format!("globe.colour_{}", q.id())),
+                        );
+                    }
+                })
+                .response
+                .on_hover_text(tr(st.lang, "globe.colour_tip"));
+            if colour != st.colour_by {
+                st.colour_by = colour;
                 rebuild = true;
             }
-        }
-    });
-    ui.horizontal_wrapped(|ui| {
-        let mut colour = st.colour_by;
-        egui::ComboBox::from_id_salt("path_colour")
-            .selected_text(format!("colour: {}", colour.id()))
-            .show_ui(ui, |ui| {
-                for q in PathQuantity::ALL {
-                    ui.selectable_value(&mut colour, q, q.id());
-                }
-            })
-            .response
-            .on_hover_text("Colour the trajectory by a quantity, with a colour bar");
-        if colour != st.colour_by {
-            st.colour_by = colour;
-            rebuild = true;
-        }
-        let shown = st.figure.scene.altitude_exaggeration;
-        let mut k = st.exaggeration.unwrap_or(shown);
-        let r = ui
-            .add(
-                egui::Slider::new(&mut k, 1.0..=200.0)
-                    .logarithmic(true)
-                    .prefix("×")
-                    .max_decimals(0),
-            )
-            .on_hover_text(
-                "Altitude exaggeration of the trajectory on the globe (the atmosphere is thin: at true scale a whole entry hugs the ground); written on the figure",
-            );
-        if r.changed() && (k - shown).abs() > 1e-3 {
-            st.exaggeration = Some(k);
-            rebuild = true;
-        }
-    });
+            let shown = st.figure.scene.altitude_exaggeration;
+            let mut k = st.exaggeration.unwrap_or(shown);
+            let r = ui
+                .add(
+                    egui::Slider::new(&mut k, 1.0..=200.0)
+                        .logarithmic(true)
+                        .prefix("×")
+                        .max_decimals(0),
+                )
+                .on_hover_text(tr(st.lang, "globe.exaggeration_tip"));
+            if r.changed() && (k - shown).abs() > 1e-3 {
+                st.exaggeration = Some(k);
+                rebuild = true;
+            }
+        });
     });
     if rebuild {
         st.rebuild_figure();
@@ -247,26 +256,32 @@ fn plots(ui: &mut egui::Ui, st: &AppState, rect: Rect, narrow: bool) -> Option<f
             .sample_at(t.clamp(0.0, st.current.summary.final_sample.t_s))
     {
         let text = if st.current.world.descent.is_empty() {
-            format!(
-                "t = {:.1} s · h = {:.1} km · V = {:.3} km/s · {:.2} g · q = {:.1} W/cm² · Q = {:.0} J/cm²",
-                s.t_s,
-                m_to_km(s.alt_m),
-                m_to_km(s.speed_m_s),
-                s.deceleration_g,
-                w_m2_to_w_cm2(s.heat_flux_w_m2),
-                j_m2_to_j_cm2(s.heat_load_j_m2)
+            trf(
+                st.lang,
+                "plots.readout_entry",
+                &[
+                    ("t", &format!("{:.1}", s.t_s)),
+                    ("h", &format!("{:.1}", m_to_km(s.alt_m))),
+                    ("v", &format!("{:.3}", m_to_km(s.speed_m_s))),
+                    ("g", &format!("{:.2}", s.deceleration_g)),
+                    ("q", &format!("{:.1}", w_m2_to_w_cm2(s.heat_flux_w_m2))),
+                    ("load", &format!("{:.0}", j_m2_to_j_cm2(s.heat_load_j_m2))),
+                ],
             )
         } else {
-            format!(
-                "t = {:.1} s · h = {:.3} km · V = {:.1} m/s · down {:.1} m/s · {:.2} g · C_D S = {:.1} m² · throttle {:.0} % · propellant {:.0} kg",
-                s.t_s,
-                m_to_km(s.alt_m),
-                s.speed_m_s,
-                -s.vertical_speed_m_s(),
-                s.deceleration_g,
-                s.drag_area_m2,
-                100.0 * s.throttle,
-                s.propellant_kg
+            trf(
+                st.lang,
+                "plots.readout_descent",
+                &[
+                    ("t", &format!("{:.1}", s.t_s)),
+                    ("h", &format!("{:.3}", m_to_km(s.alt_m))),
+                    ("v", &format!("{:.1}", s.speed_m_s)),
+                    ("down", &format!("{:.1}", -s.vertical_speed_m_s())),
+                    ("g", &format!("{:.2}", s.deceleration_g)),
+                    ("cds", &format!("{:.1}", s.drag_area_m2)),
+                    ("throttle", &format!("{:.0}", 100.0 * s.throttle)),
+                    ("propellant", &format!("{:.0}", s.propellant_kg)),
+                ],
             )
         };
         let p = ui.painter();
