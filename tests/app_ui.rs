@@ -252,7 +252,9 @@ fn every_text_the_app_shows_has_glyphs() {
             ui.label(t);
         }
         for m in edla::sim::world::PlanetModel::ALL {
-            edla::app::equations::equations_ui(ui, m, None);
+            for l in edla::app::i18n::Lang::ALL {
+                edla::app::equations::equations_ui(ui, m, None, l);
+            }
         }
     });
     h.run();

@@ -3,6 +3,7 @@
 
 use egui::RichText;
 
+use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::sim::units::{G0_M_S2, m_to_km};
 
@@ -11,14 +12,21 @@ use crate::sim::units::{G0_M_S2, m_to_km};
 pub fn descent_equations(ui: &mut egui::Ui, st: &AppState) {
     let Some(r) = &st.descent_report else { return };
     let sys = &st.current.world.descent;
+    let l = st.lang;
     ui.add_space(8.0);
-    ui.label(RichText::new("Descent and landing").strong());
+    ui.label(RichText::new(tr(l, "descent.title")).strong());
     if !sys.parachutes.is_empty() {
         ui.label(RichText::new("D = ½ρV² (C_D S_body + Σ C_D,i S_i f_i(t)) / m").monospace());
-        ui.label(RichText::new("f(t) = (t / t_f)² while the canopy fills (Knacke)").monospace());
+        ui.label(RichText::new(tr(l, "descent.filling")).monospace());
         ui.label(RichText::new("V_terminal = √(2 m g / (ρ C_D S))").monospace());
         egui::Grid::new("chutes").striped(true).show(ui, |ui| {
-            for h in ["parachute", "opens at", "km", "m/s", "opening g"] {
+            for h in [
+                tr(l, "descent.parachute"),
+                tr(l, "descent.opens_at"),
+                "km",
+                "m/s",
+                tr(l, "descent.opening_g"),
+            ] {
                 ui.label(RichText::new(h).small().strong());
             }
             ui.end_row();
@@ -32,8 +40,11 @@ pub fn descent_equations(ui: &mut egui::Ui, st: &AppState) {
                         ui.label(c.opening_load_g.map_or("-".into(), |g| format!("{g:.2}")));
                     }
                     None => {
-                        ui.label("never")
-                            .on_hover_text(format!("its trigger ({}) never fired", c.trigger));
+                        ui.label(tr(l, "descent.never")).on_hover_text(trf(
+                            l,
+                            "descent.never_tip",
+                            &[("trigger", &c.trigger)],
+                        ));
                         ui.label("-");
                         ui.label("-");
                         ui.label("-");
@@ -48,54 +59,70 @@ pub fn descent_equations(ui: &mut egui::Ui, st: &AppState) {
         match engine.guidance {
             crate::sim::descent::Guidance::GravityTurn => {
                 ui.label(RichText::new("T against V, a = sin|γ| (V²/(2h) + g)").monospace())
-                    .on_hover_text("The suicide-burn throttle: the constant deceleration that stops the vehicle at the ground along its current path");
+                    .on_hover_text(tr(l, "descent.suicide_burn_tip"));
             }
             crate::sim::descent::Guidance::ConstantThrust => {
-                ui.label(RichText::new("T = T_max against V (solid motors)").monospace());
+                ui.label(RichText::new(tr(l, "descent.solid_motors")).monospace());
             }
             crate::sim::descent::Guidance::Apollo(_) => {
                 ui.label(
                     RichText::new("a_z = 12 (h_T − h)/t² − 6 (v_T + v_z)/t,  a_x = −v_x / t")
                         .monospace(),
                 )
-                .on_hover_text("Apollo's explicit guidance (Klumpp 1974) to the gate at a fixed time t to go; then a vertical descent whose rate falls linearly with altitude to the touchdown rate");
+                .on_hover_text(tr(l, "descent.apollo_tip"));
             }
         }
         let c = engine.isp_s * G0_M_S2;
-        ui.label(format!(
-            "burn {:.1} s · propellant {:.0} kg used, {:.0} kg left · Δv {:.1} m/s (Tsiolkovsky {:.1} m/s, c = Isp g0 = {:.0} m/s)",
-            e.burn_time_s,
-            e.propellant_used_kg,
-            e.propellant_left_kg,
-            e.delta_v_m_s,
-            e.tsiolkovsky_delta_v_m_s,
-            c
+        ui.label(trf(
+            l,
+            "descent.burn",
+            &[
+                ("t", &format!("{:.1}", e.burn_time_s)),
+                ("used", &format!("{:.0}", e.propellant_used_kg)),
+                ("left", &format!("{:.0}", e.propellant_left_kg)),
+                ("dv", &format!("{:.1}", e.delta_v_m_s)),
+                ("tsiolkovsky", &format!("{:.1}", e.tsiolkovsky_delta_v_m_s)),
+                ("c", &format!("{c:.0}")),
+            ],
         ));
         if let Some(g) = &r.gate {
-            ui.label(format!(
-                "gate at {:.1} s: {:.0} m, {:.2} m/s down, {:.2} m/s across",
-                g.t_s, g.alt_m, g.vertical_speed_m_s, g.horizontal_speed_m_s
+            ui.label(trf(
+                l,
+                "descent.gate",
+                &[
+                    ("t", &format!("{:.1}", g.t_s)),
+                    ("h", &format!("{:.0}", g.alt_m)),
+                    ("down", &format!("{:.2}", g.vertical_speed_m_s)),
+                    ("across", &format!("{:.2}", g.horizontal_speed_m_s)),
+                ],
             ));
         }
     }
     match &r.touchdown {
         Some(td) => {
             ui.label(
-                RichText::new(format!(
-                    "touchdown at {:.1} s: {:.2} m/s ({:.2} down, {:.2} across) at {}",
-                    td.t_s,
-                    td.speed_m_s,
-                    td.vertical_speed_m_s,
-                    td.horizontal_speed_m_s,
-                    crate::render::scene::coordinates(td.lat_rad, td.lon_rad)
+                RichText::new(trf(
+                    l,
+                    "descent.touchdown",
+                    &[
+                        ("t", &format!("{:.1}", td.t_s)),
+                        ("v", &format!("{:.2}", td.speed_m_s)),
+                        ("down", &format!("{:.2}", td.vertical_speed_m_s)),
+                        ("across", &format!("{:.2}", td.horizontal_speed_m_s)),
+                        (
+                            "place",
+                            &crate::render::scene::coordinates(td.lat_rad, td.lon_rad),
+                        ),
+                    ],
                 ))
                 .strong(),
             );
         }
         None => {
-            ui.label(format!(
-                "no touchdown: {}",
-                st.current.stop_reason.describe()
+            ui.label(trf(
+                l,
+                "descent.no_touchdown",
+                &[("reason", &st.current.stop_reason.describe())],
             ));
         }
     }
@@ -108,8 +135,9 @@ pub fn event_buttons(ui: &mut egui::Ui, st: &mut AppState) {
         return;
     }
     let mut jump = None;
+    let l = st.lang;
     ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("events:").small());
+        ui.label(RichText::new(tr(l, "descent.events")).small());
         for e in &st.current.events {
             if !e.kind.is_descent() && !e.kind.is_ascent() {
                 continue;
@@ -121,10 +149,13 @@ pub fn event_buttons(ui: &mut egui::Ui, st: &mut AppState) {
             };
             if ui
                 .small_button(text)
-                .on_hover_text(format!(
-                    "Move the cursor here: {:.3} km, {:.1} m/s",
-                    m_to_km(e.alt_m),
-                    e.speed_m_s
+                .on_hover_text(trf(
+                    l,
+                    "descent.event_tip",
+                    &[
+                        ("h", &format!("{:.3}", m_to_km(e.alt_m))),
+                        ("v", &format!("{:.1}", e.speed_m_s)),
+                    ],
                 ))
                 .clicked()
             {

@@ -3,6 +3,7 @@
 
 use egui::{Color32, RichText};
 
+use crate::app::i18n::{Lang, tr, trf};
 use crate::sim::equation_terms::{EquationTerms, sum};
 use crate::sim::world::PlanetModel;
 
@@ -62,17 +63,16 @@ fn dropped(model: PlanetModel, t: Term) -> bool {
 /// Draws the equations of `model`.
 /// Draws the equations of `model`; with `terms` (the values at the cursor time) each dynamic
 /// equation is followed by the value of each of its terms.
-pub fn equations_ui(ui: &mut egui::Ui, model: PlanetModel, terms: Option<&EquationTerms>) {
-    ui.label(RichText::new(format!("Equations of motion: {} model", model.id())).strong());
-    ui.label(match model {
-        PlanetModel::Rotating => "Spherical planet rotating at ω, atmosphere rotating with it.",
-        PlanetModel::NonRotating => {
-            "Spherical planet, ω = 0: the struck terms (Coriolis, centrifugal) vanish."
-        }
-        PlanetModel::Flat => {
-            "Flat non-rotating planet: r = R in the kinematics, no V²/r, no ω terms."
-        }
-    });
+pub fn equations_ui(ui: &mut egui::Ui, model: PlanetModel, terms: Option<&EquationTerms>, l: Lang) {
+    ui.label(RichText::new(trf(l, "equations.title", &[("model", &model.id())])).strong());
+    ui.label(tr(
+        l,
+        match model {
+            PlanetModel::Rotating => "equations.rotating",
+            PlanetModel::NonRotating => "equations.non_rotating",
+            PlanetModel::Flat => "equations.flat",
+        },
+    ));
     ui.add_space(4.0);
     let weak = ui.visuals().weak_text_color();
     for (row, eq) in EQUATIONS.iter().enumerate() {
@@ -115,16 +115,6 @@ pub fn equations_ui(ui: &mut egui::Ui, model: PlanetModel, terms: Option<&Equati
     }
     ui.add_space(4.0);
     ui.label(RichText::new("D = ½ρV²S C_D / m,  L = (L/D) D,  g = μ/r²,  β = m/(C_D S)").small());
-    ui.label(
-        RichText::new(
-            "T_V, T_n, T_s: thrust along V, normal to V in the vertical plane, sideways (per unit mass)",
-        )
-        .small(),
-    );
-    ui.label(
-        RichText::new(
-            "orange: rotation terms · blue: curvature terms · struck: dropped by this model",
-        )
-        .small(),
-    );
+    ui.label(RichText::new(tr(l, "equations.thrust")).small());
+    ui.label(RichText::new(tr(l, "equations.legend")).small());
 }

@@ -121,7 +121,7 @@ pub fn app_ui(
                 // The tables are wider than the panel: scroll sideways rather than clip.
                 egui::ScrollArea::both().show(ui, |ui| {
                     let terms = st.current.equation_terms_at(st.time_s);
-                    equations_ui(ui, st.model, terms.as_ref());
+                    equations_ui(ui, st.model, terms.as_ref(), st.lang);
                     terms_at_cursor(ui, st);
                     theory_table(ui, st);
                     comparison_table(ui, st);
