@@ -26,6 +26,17 @@ async function waitState(task, want, ms = 20_000) {
 export async function lessonChecks({ context, base, check, out, repo }) {
   const manifest = JSON.parse(execFileSync('cargo', ['run', '-q', '--example', 'lesson_answers'], { cwd: repo, encoding: 'utf8' }));
   const lessons = Object.keys(manifest).reduce((m, k) => { const [l, t] = k.split('/'); (m[l] ??= []).push(t); return m; }, {});
+  // The index: lessons/?lang=it lands on the Italian list, which links every lesson.
+  for (const [query, lang] of [['?lang=it', 'it'], ['', 'en']]) {
+    const page = await context.newPage();
+    await page.goto(`${base}lessons/${query}`, { waitUntil: 'load' });
+    await page.waitForURL(`**/lessons/${lang}/index.html`, { timeout: 10_000 }).catch(() => {});
+    const links = await page.$$eval('ol.lessons a', (as) => as.map((a) => a.getAttribute('href')));
+    const all = Object.keys(lessons).every((id) => links.includes(`${id}.html`));
+    check(page.url().endsWith(`/lessons/${lang}/index.html`) && all && links.length === Object.keys(lessons).length,
+      `lessons/${query}: the ${lang} index lists every lesson`, `${page.url()}, ${links.length} links`);
+    await page.close();
+  }
   for (const lang of ['en', 'it']) {
     for (const [id, tasks] of Object.entries(lessons)) {
       const page = await context.newPage();
