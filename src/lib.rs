@@ -7,7 +7,8 @@
 //!   closed-form theory, scenario files and trajectories.
 //! - `render` (feature `render`): the wgpu renderer of the globe and plots, offscreen to PNG.
 //! - `app` (feature `app`): the interactive egui app, native and in the browser.
-//! - [`cli`]: the `edla` command line (simulate, presets, render, app).
+//! - [`cli`]: the `edla` command line (simulate, presets, render, figures, app).
+//! - [`i18n`]: the user-facing strings, one table per language (`i18n/<lang>.toml`).
 //!
 //! Data flows one way: a scenario (TOML, preset) is parsed and validated into
 //! [`sim::Scenario`], flown by [`sim::propagate`] into a [`sim::Trajectory`], and printed or
@@ -16,6 +17,7 @@
 #[cfg(feature = "app")]
 pub mod app;
 pub mod cli;
+pub mod i18n;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod robustness;

@@ -94,6 +94,45 @@ fn every_preset_is_drawn_too_and_the_dark_theme_is_dark() {
 }
 
 #[test]
+fn italian_figures_differ_from_english_ones_in_their_words() {
+    // The same figure with its titles and axes in Italian: same size, other pixels (the words).
+    let (en, it) = (tmp("figures", "en"), tmp("figures", "it"));
+    for (dir, lang) in [(&en, "en"), (&it, "it")] {
+        let o = edla(&[
+            "figures",
+            "--lessons",
+            "--out",
+            dir.to_str().unwrap(),
+            "--size",
+            "640x360",
+            "--lang",
+            lang,
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let (a, b) = (
+        load(&en.join("lessons/heating-fire_heat.png")),
+        load(&it.join("lessons/heating-fire_heat.png")),
+    );
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    let differing = a
+        .rgba
+        .chunks(4)
+        .zip(b.rgba.chunks(4))
+        .filter(|(x, y)| x != y)
+        .count();
+    let fraction = differing as f64 / (a.rgba.len() / 4) as f64;
+    assert!(
+        fraction > 0.002 && fraction < 0.2,
+        "{:.4} of the pixels differ",
+        fraction
+    );
+    let o = edla(&["figures", "--out", "/tmp/x", "--lang", "fr"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--lang"));
+}
+
+#[test]
 fn bad_flags_are_refused_naming_them() {
     let o = edla(&["figures", "--out", "/tmp/x", "--size", "0x100"]);
     assert_eq!(o.status.code(), Some(2));

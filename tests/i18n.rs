@@ -73,7 +73,10 @@ fn italian_has_exactly_the_english_keys_and_placeholders() {
             placeholders(&it[k]),
             "{k}: placeholders differ"
         );
-        assert!(!it[k].trim().is_empty(), "{k}: empty in Italian");
+        assert!(
+            e.trim().is_empty() || !it[k].trim().is_empty(),
+            "{k}: empty in Italian"
+        );
     }
 }
 
@@ -192,6 +195,34 @@ fn every_key_the_app_names_is_in_english() {
         ] {
             if !en.contains_key(&k) {
                 missing.push(k);
+            }
+        }
+    }
+    // Every stop reason's sentence (the core's, in English for the command line too).
+    for r in [
+        "altitude-reached",
+        "ground-impact",
+        "touchdown",
+        "propellant-depleted",
+        "speed-reached",
+        "skip-out",
+        "time-limit",
+        "step-limit",
+        "integration-failure",
+        "orbit-insertion",
+        "orbit-not-reached",
+        "apogee",
+    ] {
+        let key = format!("core.stop.{r}");
+        if !en.contains_key(&key) {
+            missing.push(key);
+        }
+    }
+    for k in edla::render::plots::PlotKind::ALL {
+        for part in ["title", "x", "y"] {
+            let key = format!("figure.plot.{}.{part}", k.id());
+            if !en.contains_key(&key) {
+                missing.push(key);
             }
         }
     }

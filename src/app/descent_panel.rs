@@ -122,7 +122,7 @@ pub fn descent_equations(ui: &mut egui::Ui, st: &AppState) {
             ui.label(trf(
                 l,
                 "descent.no_touchdown",
-                &[("reason", &st.current.stop_reason.describe())],
+                &[("reason", &st.current.stop_reason.describe_in(l))],
             ));
         }
     }

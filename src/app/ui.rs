@@ -1,5 +1,6 @@
-//! The app's user interface: scenario panel, globe, plots with a linked cursor, timeline,
-//! summary strip, equations panel, export and import. The same code runs native and in the
+//! The app's user interface: the layout, the scenario panel, the equations panel, imports and
+//! the share link (the top bar is `top_bar.rs`, the summary strip and the timeline
+//! `timeline.rs`, the globe and plots `views.rs`). The same code runs native and in the
 //! browser; platform services (files, the address bar) come through [`Platform`].
 
 use egui::{Color32, RichText};
@@ -11,11 +12,9 @@ use super::inputs::Input;
 use super::state::AppState;
 use super::url::query_of;
 use super::views::central;
-use crate::render::plots::PlotKind;
-use crate::render::{Theme, ThemeKind, View};
+use crate::render::Theme;
 use crate::sim::planet::PLANETS;
 use crate::sim::scenario::PRESETS;
-use crate::sim::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
 use crate::sim::world::PlanetModel;
 
 /// What the app needs from its platform (native window, browser page, or a test harness).
@@ -100,11 +99,11 @@ pub fn app_ui(
         .get_or_insert(st.controls.unwrap_or(!(narrow || st.embed)));
 
     if !st.embed {
-        egui::Panel::top("top_bar").show(ui, |ui| top_bar(ui, st, us, platform));
+        egui::Panel::top("top_bar").show(ui, |ui| super::top_bar::top_bar(ui, st, us, platform));
     }
     egui::Panel::bottom("timeline").show(ui, |ui| {
-        summary_strip(ui, st);
-        timeline(ui, st);
+        super::timeline::summary_strip(ui, st);
+        super::timeline::timeline(ui, st);
     });
     if panel_open {
         egui::Panel::left("scenario_panel")
@@ -219,180 +218,6 @@ fn import(st: &mut AppState, name: &str, text: &str) -> String {
         Ok(()) => format!("imported {name}"),
         Err(e) => e,
     }
-}
-
-fn top_bar(ui: &mut egui::Ui, st: &mut AppState, us: &mut UiState, platform: &mut dyn Platform) {
-    let l = st.lang;
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("EDLA").strong().size(18.0))
-            .on_hover_text(tr(l, "top.app_tip"));
-        ui.separator();
-        let mut view = st.view;
-        ui.label(tr(l, "top.view"));
-        for (v, name, tip) in [
-            (View::All, "top.view_all", "top.view_all_tip"),
-            (View::Globe, "top.view_globe", "top.view_globe_tip"),
-            (View::Plots, "top.view_plots", "top.view_plots_tip"),
-        ] {
-            ui.selectable_value(&mut view, v, tr(l, name))
-                .on_hover_text(tr(l, tip));
-        }
-        if view != st.view {
-            st.view = view;
-            st.figure.view = view;
-        }
-        ui.separator();
-        let dark = st.theme == ThemeKind::Dark;
-        if ui
-            .button(tr(
-                l,
-                if dark {
-                    "top.light_theme"
-                } else {
-                    "top.dark_theme"
-                },
-            ))
-            .on_hover_text(tr(l, "top.theme_tip"))
-            .clicked()
-        {
-            st.theme = if dark {
-                ThemeKind::Light
-            } else {
-                ThemeKind::Dark
-            };
-            st.rebuild_figure();
-        }
-        ui.toggle_value(&mut us.about_open, tr(l, "top.about"))
-            .on_hover_text(tr(l, "top.about_tip"));
-        if ui
-            .button(tr(l, "top.lessons"))
-            .on_hover_text(tr(l, "top.lessons_tip"))
-            .clicked()
-        {
-            us.status = platform.open_lessons(l);
-        }
-        egui::ComboBox::from_id_salt("lang")
-            .selected_text(l.name())
-            .show_ui(ui, |ui| {
-                for l in super::i18n::Lang::ALL {
-                    ui.selectable_value(&mut st.lang, l, l.name());
-                }
-            })
-            .response
-            .on_hover_text(tr(l, "language"));
-        ui.toggle_value(&mut us.equations_open, tr(l, "top.equations"))
-            .on_hover_text(tr(l, "top.equations_tip"));
-        if ui
-            .toggle_value(&mut st.theory, tr(l, "top.theory"))
-            .on_hover_text(tr(l, "top.theory_tip"))
-            .changed()
-        {
-            st.rebuild_figure();
-        }
-        ui.menu_button(tr(l, "top.choose_plots"), |ui| {
-            let mut changed = false;
-            let mut plots = st.effective_plots();
-            for k in PlotKind::ALL {
-                let mut on = plots.contains(&k);
-                if ui
-                    .checkbox(&mut on, k.title())
-                    .on_hover_text(trf(
-                        l,
-                        "top.plot_tip",
-                        &[("y", &k.axis_labels().1), ("x", &k.axis_labels().0)],
-                    ))
-                    .changed()
-                {
-                    if on && plots.len() < crate::render::plots::MAX_PLOTS {
-                        plots.push(k);
-                    } else if !on && plots.len() > 1 {
-                        plots.retain(|p| *p != k);
-                    }
-                    st.plots = plots.clone();
-                    changed = true;
-                }
-            }
-            if ui
-                .button(tr(l, "top.run_defaults"))
-                .on_hover_text(tr(l, "top.run_defaults_tip"))
-                .clicked()
-            {
-                st.plots.clear();
-                changed = true;
-            }
-            ui.label(
-                RichText::new(trf(
-                    l,
-                    "top.plots_count",
-                    &[("n", &crate::render::plots::MAX_PLOTS)],
-                ))
-                .small(),
-            );
-            if changed {
-                st.rebuild_figure();
-            }
-        })
-        .response
-        .on_hover_text(trf(
-            l,
-            "top.choose_plots_tip",
-            &[("n", &crate::render::plots::MAX_PLOTS)],
-        ));
-        let mut log_time = st.effective_log_time();
-        if ui
-            .toggle_value(&mut log_time, tr(l, "top.log_time"))
-            .on_hover_text(tr(l, "top.log_time_tip"))
-            .changed()
-        {
-            st.log_time = Some(log_time);
-            st.rebuild_figure();
-        }
-        ui.separator();
-        if ui
-            .button(tr(l, "top.png"))
-            .on_hover_text(tr(l, "top.png_tip"))
-            .clicked()
-        {
-            us.status = match platform.render_png(st) {
-                Ok(png) => platform.save(&format!("edla-{}.png", st.preset_id), &png, "image/png"),
-                Err(e) => trf(l, "top.png_failed", &[("error", &e)]),
-            };
-        }
-        if ui
-            .button(tr(l, "top.csv"))
-            .on_hover_text(tr(l, "top.csv_tip"))
-            .clicked()
-        {
-            us.status = platform.save(
-                &format!("edla-{}.csv", st.preset_id),
-                st.current.to_csv().as_bytes(),
-                "text/csv",
-            );
-        }
-        if ui
-            .button(tr(l, "top.toml"))
-            .on_hover_text(tr(l, "top.toml_tip"))
-            .clicked()
-        {
-            us.status = platform.save(
-                &format!("edla-{}.toml", st.preset_id),
-                st.scenario_toml().as_bytes(),
-                "application/toml",
-            );
-        }
-        if ui
-            .button(tr(l, "top.import"))
-            .on_hover_text(tr(l, "top.import_tip"))
-            .clicked()
-            && let Err(e) = platform.pick_toml()
-        {
-            us.status = e;
-        }
-        if !us.status.is_empty() {
-            ui.separator();
-            ui.label(RichText::new(&us.status).small());
-        }
-    });
 }
 
 fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
@@ -545,177 +370,4 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         ))
         .small(),
     );
-}
-
-fn summary_strip(ui: &mut egui::Ui, st: &AppState) {
-    let l = st.lang;
-    let s = &st.current.summary;
-    if st.current.world.ascent.is_some() {
-        ui.horizontal_wrapped(|ui| {
-            super::ascent_panel::ascent_summary(ui, st);
-            ui.label(trf(
-                l,
-                "summary.stop",
-                &[("reason", &st.current.stop_reason.describe())],
-            ))
-            .on_hover_text(tr(l, "summary.stop_tip"));
-        });
-        return;
-    }
-    ui.horizontal_wrapped(|ui| {
-        ui.label(
-            RichText::new(trf(
-                l,
-                "summary.peak_g",
-                &[("g", &format!("{:.1}", s.peak_deceleration.value))],
-            ))
-            .strong(),
-        )
-        .on_hover_text(trf(
-            l,
-            "summary.peak_g_tip",
-            &[
-                ("alt", &format!("{:.1}", m_to_km(s.peak_deceleration.alt_m))),
-                (
-                    "speed",
-                    &format!("{:.2}", m_to_km(s.peak_deceleration.speed_m_s)),
-                ),
-            ],
-        ));
-        ui.separator();
-        ui.label(
-            RichText::new(trf(
-                l,
-                "summary.peak_q",
-                &[(
-                    "q",
-                    &format!("{:.0}", w_m2_to_w_cm2(s.peak_heat_flux.value)),
-                )],
-            ))
-            .strong(),
-        )
-        .on_hover_text(trf(
-            l,
-            "summary.peak_q_tip",
-            &[("alt", &format!("{:.1}", m_to_km(s.peak_heat_flux.alt_m)))],
-        ));
-        ui.separator();
-        ui.label(
-            RichText::new(trf(
-                l,
-                "summary.heat_load",
-                &[("q", &format!("{:.0}", j_m2_to_j_cm2(s.heat_load_j_m2)))],
-            ))
-            .strong(),
-        )
-        .on_hover_text(tr(l, "summary.heat_load_tip"));
-        ui.separator();
-        ui.label(
-            RichText::new(trf(
-                l,
-                "summary.peak_dynamic_pressure",
-                &[("p", &format!("{:.1}", s.peak_dynamic_pressure.value / 1e3))],
-            ))
-            .strong(),
-        )
-        .on_hover_text(tr(l, "summary.peak_dynamic_pressure_tip"));
-        ui.separator();
-        if let Some(r) = &st.descent_report {
-            if let Some(td) = &r.touchdown {
-                ui.label(
-                    RichText::new(trf(
-                        l,
-                        "summary.touchdown",
-                        &[
-                            ("v", &format!("{:.2}", td.speed_m_s)),
-                            ("t", &format!("{:.0}", td.t_s)),
-                        ],
-                    ))
-                    .strong(),
-                )
-                .on_hover_text(trf(
-                    l,
-                    "summary.touchdown_tip",
-                    &[
-                        ("down", &format!("{:.2}", td.vertical_speed_m_s)),
-                        ("across", &format!("{:.2}", td.horizontal_speed_m_s)),
-                        (
-                            "place",
-                            &crate::render::scene::coordinates(td.lat_rad, td.lon_rad),
-                        ),
-                    ],
-                ));
-                ui.separator();
-            }
-            if let Some(e) = &r.engine {
-                ui.label(
-                    RichText::new(trf(
-                        l,
-                        "summary.propellant",
-                        &[
-                            ("kg", &format!("{:.0}", e.propellant_used_kg)),
-                            ("dv", &format!("{:.0}", e.delta_v_m_s)),
-                        ],
-                    ))
-                    .strong(),
-                )
-                .on_hover_text(tr(l, "summary.propellant_tip"));
-                ui.separator();
-            }
-        }
-        ui.label(trf(
-            l,
-            "summary.stop",
-            &[("reason", &st.current.stop_reason.describe())],
-        ))
-        .on_hover_text(tr(l, "summary.stop_tip"));
-    });
-}
-
-fn timeline(ui: &mut egui::Ui, st: &mut AppState) {
-    let end = st.current.summary.final_sample.t_s;
-    ui.horizontal(|ui| {
-        let l = st.lang;
-        let label = if st.playing {
-            "timeline.pause"
-        } else {
-            "timeline.play"
-        };
-        if ui
-            .button(tr(l, label))
-            .on_hover_text(tr(l, "timeline.play_tip"))
-            .clicked()
-        {
-            if !st.playing && st.time_s >= end {
-                st.set_time(0.0);
-            }
-            st.playing = !st.playing;
-        }
-        egui::ComboBox::from_id_salt("speed")
-            .selected_text(format!("×{}", st.play_speed))
-            .width(60.0)
-            .show_ui(ui, |ui| {
-                for v in [1.0, 5.0, 10.0, 30.0, 100.0, 300.0, 1000.0] {
-                    ui.selectable_value(&mut st.play_speed, v, format!("×{v}"));
-                }
-            })
-            .response
-            .on_hover_text(tr(l, "timeline.speed_tip"));
-        let mut t = st.time_s;
-        ui.spacing_mut().slider_width = (ui.available_width() - 140.0).max(80.0);
-        if ui
-            .add(
-                egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
-                    .text(tr(l, "timeline.time"))
-                    .max_decimals(1),
-            )
-            .on_hover_text(tr(l, "timeline.time_tip"))
-            .changed()
-            // Not the slider's own rounding to 0.1 s of a time set elsewhere (an event button).
-            && (t - (st.time_s * 10.0).round() / 10.0).abs() > 1e-9
-        {
-            st.set_time(t);
-        }
-    });
-    super::descent_panel::event_buttons(ui, st);
 }

@@ -11,6 +11,7 @@ use super::CliError;
 use super::render::{ThemeArg, parse_size};
 use crate::app::lessons::Manifest;
 use crate::app::url::state_from_query;
+use crate::i18n::Lang;
 use crate::render::{Gpu, OffscreenRenderer, Theme, ThemeKind};
 use crate::sim::scenario::PRESETS;
 
@@ -30,6 +31,9 @@ pub struct FiguresArgs {
     /// Colour theme (light for printed notes and slides on white).
     #[arg(long, value_enum, default_value_t = ThemeArg::Light)]
     pub theme: ThemeArg,
+    /// The language of the plots' titles and axes: en or it.
+    #[arg(long, default_value = "en", value_parser = ["en", "it"])]
+    pub lang: String,
 }
 
 /// The figures to draw: (file under `--out`, the app's URL state).
@@ -73,6 +77,7 @@ pub fn run(a: &FiguresArgs) -> Result<String, CliError> {
         let st = state_from_query(query);
         let mut figure = st.figure.clone();
         figure.theme = Theme::new(theme);
+        figure.set_lang(Lang::parse(&a.lang).unwrap_or_default());
         let img = renderer
             .render(&gpu, &figure)
             .map_err(|e| CliError(format!("{file}: {e}")))?;
@@ -92,6 +97,7 @@ pub fn run(a: &FiguresArgs) -> Result<String, CliError> {
     let json = serde_json::to_string_pretty(&serde_json::json!({
         "size": [a.size.0, a.size.1],
         "theme": match theme { ThemeKind::Light => "light", ThemeKind::Dark => "dark" },
+        "lang": a.lang,
         "figures": index,
     }))
     .map_err(|e| CliError(format!("figures.json: {e}")))?;

@@ -74,6 +74,13 @@ pub struct Figure {
 }
 
 impl Figure {
+    /// Writes the plots' titles and axes in `lang` (built in English).
+    pub fn set_lang(&mut self, lang: crate::i18n::Lang) {
+        for p in &mut self.plots {
+            p.lang = lang;
+        }
+    }
+
     /// The figure of `traj` (the current run) with `overlays` (label, trajectory) dashed beside
     /// it, and a cursor at `time_s`: the default four plots, no closed form.
     pub fn new(
@@ -229,6 +236,7 @@ impl Figure {
                     note = Some(note.map_or(line.clone(), |n| format!("{n} · {line}")));
                 }
                 PlotSpec {
+                    lang: crate::i18n::Lang::En,
                     kind,
                     curves: plot_curves,
                     markers,

@@ -225,6 +225,7 @@ impl Figure {
         });
         let spec =
             |kind: PlotKind, data: McPlotData, note: Option<String>, legend: bool| PlotSpec {
+                lang: crate::i18n::Lang::En,
                 kind,
                 curves: Vec::new(),
                 markers: Vec::new(),

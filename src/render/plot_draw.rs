@@ -22,8 +22,8 @@ pub fn show_plot(
     size: egui::Vec2,
     interactive: bool,
 ) -> egui_plot::PlotResponse<()> {
-    let (_, yl) = spec.kind.axis_labels();
-    let xl = spec.kind.x_label(spec.log_time);
+    let (_, yl) = spec.kind.axis_labels_in(spec.lang);
+    let xl = spec.kind.x_label_in(spec.log_time, spec.lang);
     let line_h = |style| ui.text_style_height(&style) + ui.spacing().item_spacing.y;
     let title_h = line_h(egui::TextStyle::Body)
         + if spec.note.is_some() {
@@ -33,7 +33,7 @@ pub fn show_plot(
         };
     ui.vertical(|ui| {
         ui.label(
-            egui::RichText::new(spec.kind.title())
+            egui::RichText::new(spec.kind.title_in(spec.lang))
                 .strong()
                 .color(theme.text),
         );

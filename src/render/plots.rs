@@ -2,6 +2,7 @@
 //! deceleration, heat flux and heat load against time, each able to overlay several curves; the
 //! catalogue of plots and what each shows (drawing is in `plot_draw.rs`).
 
+use crate::i18n::{Lang, tr};
 use std::sync::{Arc, OnceLock};
 
 use egui::Color32;
@@ -324,72 +325,39 @@ impl PlotKind {
             .collect()
     }
 
-    /// Title above the plot.
+    /// The title, in English (the command line's figures).
     pub fn title(self) -> &'static str {
-        match self {
-            Self::AltitudeSpeed => "Altitude against speed",
-            Self::Deceleration => "Deceleration",
-            Self::HeatFlux => "Convective heat flux (Sutton–Graves)",
-            Self::RadiativeHeatFlux => "Radiative heat flux (Tauber–Sutton)",
-            Self::TotalHeatFlux => "Total heat flux (convective + radiative)",
-            Self::HeatLoad => "Heat load",
-            Self::DynamicPressure => "Dynamic pressure q = ½ρV²",
-            Self::Mach => "Mach number",
-            Self::Terms => "Size of the terms of the equations (log scale)",
-            Self::Nondimensional => "Nondimensional: speed against density",
-            Self::Altitude => "Altitude",
-            Self::DescentRate => "Descent rate (log scale)",
-            Self::Throttle => "Descent engine throttle",
-            Self::Propellant => "Propellant left",
-            Self::DescentProfile => "Descent profile",
-            Self::AltitudeDownrange => "Ascent: altitude against downrange",
-            Self::Speed => "Speed (planet-relative, inertial dashed)",
-            Self::Acceleration => "Sensed acceleration",
-            Self::Mass => "Mass",
-            Self::Pitch => "Pitch and flight-path angle (dashed)",
-            Self::DeltaVBudget => "Δv budget",
-            Self::McFootprint => "Landing footprint (end points, 3σ ellipse)",
-            Self::McPeakG => "Peak deceleration over the runs",
-            Self::McHeatLoad => "Heat load over the runs",
-            Self::McScatter => "Peak deceleration against a dispersed input",
-        }
+        self.title_in(Lang::En)
     }
 
-    /// Axis labels with units (x, y).
+    /// The title in `lang` (`i18n/<lang>.toml`, `[figure.plot.<id>]`).
+    pub fn title_in(self, lang: Lang) -> &'static str {
+        tr(lang, &format!("figure.plot.{}.title", self.id()))
+    }
+
+    /// Axis labels with units (x, y), in English.
     pub fn axis_labels(self) -> (&'static str, &'static str) {
-        match self {
-            Self::AltitudeSpeed => ("speed (km/s)", "altitude (km)"),
-            Self::Deceleration => ("time (s)", "deceleration (g)"),
-            Self::HeatFlux | Self::RadiativeHeatFlux | Self::TotalHeatFlux => {
-                ("time (s)", "heat flux (W/cm²)")
-            }
-            Self::HeatLoad => ("time (s)", "heat load (J/cm²)"),
-            Self::DynamicPressure => ("time (s)", "q (kPa)"),
-            Self::Mach => ("time (s)", "Mach number (-)"),
-            Self::Terms => ("time (s)", "acceleration (m/s²)"),
-            Self::Nondimensional => ("log₁₀ ρH/(β sin|γ₀|) (-)", "V/V₀ (-)"),
-            Self::Altitude => ("time (s)", "altitude (km)"),
-            Self::DescentRate => ("time (s)", "descent rate (m/s)"),
-            Self::Throttle => ("time (s)", "throttle (% of full thrust)"),
-            Self::Propellant => ("time (s)", "propellant (kg)"),
-            Self::DescentProfile | Self::AltitudeDownrange => ("downrange (km)", "altitude (km)"),
-            Self::Speed => ("time (s)", "speed (km/s)"),
-            Self::Acceleration => ("time (s)", "acceleration (g)"),
-            Self::Mass => ("time (s)", "mass (t)"),
-            Self::Pitch => ("time (s)", "angle (°)"),
-            Self::DeltaVBudget => ("Δv (km/s)", ""),
-            Self::McFootprint => ("east (km)", "north (km)"),
-            Self::McPeakG => ("peak deceleration (g)", "runs"),
-            Self::McHeatLoad => ("heat load (J/cm²)", "runs"),
-            Self::McScatter => ("deviation of the input (its unit)", "peak deceleration (g)"),
-        }
+        self.axis_labels_in(Lang::En)
+    }
+
+    /// Axis labels with units (x, y) in `lang`.
+    pub fn axis_labels_in(self, lang: Lang) -> (&'static str, &'static str) {
+        (
+            tr(lang, &format!("figure.plot.{}.x", self.id())),
+            tr(lang, &format!("figure.plot.{}.y", self.id())),
+        )
     }
 
     /// The x-axis label, saying when time is on a log scale.
     pub fn x_label(self, log_time: bool) -> String {
-        let (x, _) = self.axis_labels();
+        self.x_label_in(log_time, Lang::En)
+    }
+
+    /// The x-axis label in `lang`, saying when time is on a log scale.
+    pub fn x_label_in(self, log_time: bool, lang: Lang) -> String {
+        let (x, _) = self.axis_labels_in(lang);
         if log_time && self.time_axis() {
-            "time (s, log scale)".into()
+            tr(lang, "figure.time_log").into()
         } else {
             x.into()
         }
@@ -531,6 +499,8 @@ pub struct PlotSpec {
     /// The curves' plotted points, worked out on the first draw and kept for the next frames
     /// (see [`PlotSpec::curve_points`]); empty when the spec is built.
     pub points_cache: OnceLock<Vec<Vec<[f64; 2]>>>,
+    /// The language of its title and axes.
+    pub lang: Lang,
 }
 
 impl PlotSpec {

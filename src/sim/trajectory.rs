@@ -358,27 +358,19 @@ impl StopReason {
         }
     }
 
-    /// A sentence for people.
+    /// A sentence for people, in English.
     pub fn describe(&self) -> String {
+        self.describe_in(crate::i18n::Lang::En)
+    }
+
+    /// A sentence for people in `lang` (`i18n/<lang>.toml`, `[core.stop]`).
+    pub fn describe_in(&self, lang: crate::i18n::Lang) -> String {
+        let key = format!("core.stop.{}", self.id());
         match self {
-            Self::AltitudeReached => "reached the stop altitude".into(),
-            Self::GroundImpact => "hit the ground".into(),
-            Self::Touchdown => "touched down".into(),
-            Self::PropellantDepleted => {
-                "the descent engine ran out of propellant before touchdown".into()
+            Self::IntegrationFailure(m) => {
+                crate::i18n::trf(lang, &key, &[("detail", m as &dyn std::fmt::Display)])
             }
-            Self::SpeedReached => "slowed to the stop speed".into(),
-            Self::SkipOut => {
-                "skipped out of the atmosphere (climbed through the entry interface)".into()
-            }
-            Self::TimeLimit => "reached the time limit".into(),
-            Self::StepLimit => "reached the step limit before finishing".into(),
-            Self::IntegrationFailure(m) => format!("integration failed: {m}"),
-            Self::OrbitInsertion => "reached orbit".into(),
-            Self::OrbitNotReached => {
-                "the last stage burnt out before orbit (perigee below the orbit floor)".into()
-            }
-            Self::Apogee => "reached the highest point".into(),
+            _ => crate::i18n::tr(lang, &key).to_string(),
         }
     }
 }

@@ -1,7 +1,9 @@
-//! The app's languages: one table of user-facing strings per language (`i18n/en.toml`,
-//! `i18n/it.toml`, the `[app]` table; the lessons' strings are in the same files), chosen in
-//! the app's menu or by the URL (`lang=it`). A string missing from a language falls back to
-//! English; English has them all (the tests check it).
+//! The languages: one table of user-facing strings per language (`i18n/en.toml`,
+//! `i18n/it.toml`): the app's (`[app]`, keys without a prefix), the figure's (`[figure]`, keys
+//! `figure.…`) and the core's (`[core]`, keys `core.…`); the lessons' strings are in the same
+//! files, for the web build. The app's language is chosen in its menu or by the URL (`lang=it`);
+//! the command line writes English. A string missing from a language falls back to English;
+//! English has them all (the tests check it).
 
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -43,21 +45,24 @@ impl Lang {
 
     fn source(self) -> &'static str {
         match self {
-            Lang::En => include_str!("../../i18n/en.toml"),
-            Lang::It => include_str!("../../i18n/it.toml"),
+            Lang::En => include_str!("../i18n/en.toml"),
+            Lang::It => include_str!("../i18n/it.toml"),
         }
     }
 
-    /// The language's `[app]` strings, flattened to `section.key` (`inputs.flight_path_deg`).
+    /// The language's strings, flattened: `[app]`'s to `section.key`
+    /// (`inputs.flight_path_deg.label`), `[figure]`'s and `[core]`'s to `figure.…`, `core.…`.
     pub fn table(self) -> &'static HashMap<String, String> {
         static TABLES: [OnceLock<HashMap<String, String>>; 2] = [OnceLock::new(), OnceLock::new()];
         TABLES[self as usize].get_or_init(|| {
             let mut out = HashMap::new();
             // The tables are compiled in and parsed by the tests: a broken one fails them.
-            if let Ok(v) = self.source().parse::<toml::Table>()
-                && let Some(toml::Value::Table(app)) = v.get("app")
-            {
-                flatten("", app, &mut out);
+            if let Ok(v) = self.source().parse::<toml::Table>() {
+                for (section, prefix) in [("app", ""), ("figure", "figure"), ("core", "core")] {
+                    if let Some(toml::Value::Table(t)) = v.get(section) {
+                        flatten(prefix, t, &mut out);
+                    }
+                }
             }
             out
         })
