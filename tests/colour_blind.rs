@@ -1,6 +1,6 @@
 //! The figure's colours and the lessons' verdict colours stay apart for colour-blind readers:
-//! each set of colours that must be told apart (the plot curves, the phase bands, the peak
-//! markers, the lessons' good and off verdicts) is simulated for protanopia, deuteranopia and
+//! each set of colours that must be told apart (the plot curves, the terms plot's six curves,
+//! the phase bands, the peak markers, the lessons' good and off verdicts) is simulated for protanopia, deuteranopia and
 //! tritanopia (Machado, Oliveira & Fernandes 2009, severity 1, on linear RGB) and every pair
 //! stays at least 15 CIE76 ΔE apart in CIELAB (D65). Why 15: 2.3 is a just-noticeable
 //! difference; thin curves on a plot need a difference seen at a glance, and Tableau's palette
@@ -101,7 +101,11 @@ fn opaque(c: Color32) -> Color32 {
 fn the_figures_colours_survive_colour_blindness() {
     for kind in [ThemeKind::Light, ThemeKind::Dark] {
         let t = Theme::new(kind);
-        let sets: [(&str, Vec<Color32>); 3] = [
+        let sets: [(&str, Vec<Color32>); 4] = [
+            (
+                "the terms plot's six curves",
+                vec![t.curves[0], t.heating, t.curves[2], t.curves[1], t.deceleration, t.theory],
+            ),
             (
                 "curves and the closed form",
                 t.curves.iter().copied().chain([t.theory]).collect(),

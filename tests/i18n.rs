@@ -226,6 +226,12 @@ fn every_key_the_app_names_is_in_english() {
             }
         }
     }
+    for phase in ["upper_atmosphere", "hypersonic_entry", "descent"] {
+        let key = format!("figure.phase.{phase}");
+        if !en.contains_key(&key) {
+            missing.push(key);
+        }
+    }
     for q in edla::render::path_colour::PathQuantity::ALL {
         let k = format!("globe.colour_{}", q.id());
         if !en.contains_key(&k) {

@@ -416,6 +416,7 @@ impl AppState {
             camera: self.camera_preset,
             colour_by: self.colour_by,
             exaggeration: self.exaggeration,
+            lang: self.lang,
             plots: self.plots.clone(),
             log_time: self.log_time,
             theory: if self.theory {

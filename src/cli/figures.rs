@@ -74,10 +74,11 @@ pub fn run(a: &FiguresArgs) -> Result<String, CliError> {
     let t0 = Instant::now();
     let mut index = Vec::new();
     for (file, query) in &list {
-        let st = state_from_query(query);
+        let mut st = state_from_query(query);
+        st.lang = Lang::parse(&a.lang).unwrap_or_default();
+        st.rebuild_figure();
         let mut figure = st.figure.clone();
         figure.theme = Theme::new(theme);
-        figure.set_lang(Lang::parse(&a.lang).unwrap_or_default());
         let img = renderer
             .render(&gpu, &figure)
             .map_err(|e| CliError(format!("{file}: {e}")))?;

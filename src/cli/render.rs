@@ -258,6 +258,7 @@ pub fn render_to_file(
         log_time: a.time_axis.map(|x| x == TimeAxisArg::Log),
         colour_by: a.colour_by,
         exaggeration: a.exaggeration,
+        lang: crate::i18n::Lang::En,
         camera: match a.camera {
             CameraArg::Planet => CameraPreset::Planet,
             CameraArg::Side => CameraPreset::Side,

@@ -1,6 +1,7 @@
 //! The figure: an egui layout of the globe (a wgpu paint callback) and the four plots, the same
 //! picture in a window, a browser canvas or an offscreen PNG.
 
+use crate::i18n::{Lang, tr, trf};
 use std::sync::Arc;
 
 use egui::{Color32, Pos2, Rect, Vec2};
@@ -109,6 +110,7 @@ impl Figure {
         theme: Theme,
         options: &FigureOptions,
     ) -> Self {
+        let lang = options.lang;
         let mut scene = GlobeScene::with_exaggeration(traj, time_s, options.exaggeration);
         scene.colour_by(traj, options.colour_by);
         let camera = options.camera.camera(&scene.path, scene.vehicle);
@@ -177,7 +179,7 @@ impl Figure {
             .iter()
             .enumerate()
             .map(|(index, &kind)| {
-                let mut markers: Vec<PlotMarker> = plot_peaks(kind, s, &theme)
+                let mut markers: Vec<PlotMarker> = plot_peaks(kind, s, &theme, lang)
                     .into_iter()
                     .filter(|(_, p, _)| p.value > 0.0)
                     .filter_map(|(label, p, color)| {
@@ -199,7 +201,7 @@ impl Figure {
                     kind, traj, &theme, &point,
                 ));
                 let mut plot_curves = match kind {
-                    PlotKind::Terms => term_curves(&current, &theme),
+                    PlotKind::Terms => term_curves(&current, &theme, lang),
                     _ => curves.clone(),
                 };
                 let mut note = None;
@@ -229,14 +231,18 @@ impl Figure {
                     dkr.color = Some(theme.heating);
                     plot_curves.push(dkr);
                     // Named under the title: this plot's own curve is in no other legend.
-                    let line = format!(
-                        "red dots: Detra–Kemp–Riddell, peak {:.0} W/cm²",
-                        w_m2_to_w_cm2(s.peak_heat_flux_dkr.value)
+                    let line = trf(
+                        lang,
+                        "figure.dkr_note",
+                        &[(
+                            "q",
+                            &format!("{:.0}", w_m2_to_w_cm2(s.peak_heat_flux_dkr.value)),
+                        )],
                     );
                     note = Some(note.map_or(line.clone(), |n| format!("{n} · {line}")));
                 }
                 PlotSpec {
-                    lang: crate::i18n::Lang::En,
+                    lang,
                     kind,
                     curves: plot_curves,
                     markers,
@@ -261,36 +267,51 @@ impl Figure {
             })
             .collect();
         let ending = match traj.touchdown() {
-            Some(td) => format!(
-                "touchdown at {} ({:.1} m/s) after {}",
-                super::scene::coordinates(td.lat_rad, td.lon_rad),
-                td.speed_m_s,
-                duration(td.t_s)
+            Some(td) => trf(
+                lang,
+                "figure.touchdown",
+                &[
+                    ("place", &super::scene::coordinates(td.lat_rad, td.lon_rad)),
+                    ("v", &format!("{:.1}", td.speed_m_s)),
+                    ("after", &duration(td.t_s)),
+                ],
             ),
-            None => traj.stop_reason.describe(),
+            None => traj.stop_reason.describe_in(lang),
         };
         let summary = if traj.world.ascent.is_some() {
             super::ascent_view::ascent_summary(traj)
         } else if s.peak_heat_flux.value > 0.0 {
-            format!(
-                "{} · {} · peak {:.1} g at {:.1} km · peak {:.0} W/cm² at {:.1} km · heat load {:.0} J/cm² · {}",
-                traj.world.planet.name,
-                traj.world.model.id(),
-                s.peak_deceleration.value,
-                m_to_km(s.peak_deceleration.alt_m),
-                w_m2_to_w_cm2(s.peak_heat_flux.value),
-                m_to_km(s.peak_heat_flux.alt_m),
-                j_m2_to_j_cm2(s.heat_load_j_m2),
-                ending,
+            trf(
+                lang,
+                "figure.summary_entry",
+                &[
+                    ("planet", &traj.world.planet.name),
+                    ("model", &traj.world.model.id()),
+                    ("g", &format!("{:.1}", s.peak_deceleration.value)),
+                    (
+                        "g_alt",
+                        &format!("{:.1}", m_to_km(s.peak_deceleration.alt_m)),
+                    ),
+                    (
+                        "q",
+                        &format!("{:.0}", w_m2_to_w_cm2(s.peak_heat_flux.value)),
+                    ),
+                    ("q_alt", &format!("{:.1}", m_to_km(s.peak_heat_flux.alt_m))),
+                    ("load", &format!("{:.0}", j_m2_to_j_cm2(s.heat_load_j_m2))),
+                    ("ending", &ending),
+                ],
             )
         } else {
             // An airless powered descent: no heating to report.
-            format!(
-                "{} · {} · peak {:.2} g · {}",
-                traj.world.planet.name,
-                traj.world.model.id(),
-                s.peak_deceleration.value,
-                ending
+            trf(
+                lang,
+                "figure.summary_airless",
+                &[
+                    ("planet", &traj.world.planet.name),
+                    ("model", &traj.world.model.id()),
+                    ("g", &format!("{:.2}", s.peak_deceleration.value)),
+                    ("ending", &ending),
+                ],
             )
         };
         Self {
@@ -398,6 +419,8 @@ pub struct FigureOptions {
     /// The altitude exaggeration of the globe's trajectory (`None`: a round factor chosen
     /// for the flight, written on the figure either way).
     pub exaggeration: Option<f32>,
+    /// The language of the figure's words (titles, axes, markers, bands, the summary line).
+    pub lang: Lang,
 }
 
 /// The peaks marked on a plot of `kind`: label, peak, colour.
@@ -405,11 +428,22 @@ fn plot_peaks<'a>(
     kind: PlotKind,
     s: &'a Summary,
     theme: &Theme,
+    lang: Lang,
 ) -> Vec<(String, &'a Peak, Color32)> {
-    let flux = |p: &Peak| format!("peak {:.0} W/cm²", w_m2_to_w_cm2(p.value));
+    let flux = |p: &Peak| {
+        trf(
+            lang,
+            "figure.peak_q",
+            &[("q", &format!("{:.0}", w_m2_to_w_cm2(p.value)))],
+        )
+    };
     let g = || {
         (
-            format!("peak {:.1} g", s.peak_deceleration.value),
+            trf(
+                lang,
+                "figure.peak_g",
+                &[("g", &format!("{:.1}", s.peak_deceleration.value))],
+            ),
             &s.peak_deceleration,
             theme.deceleration,
         )
@@ -422,7 +456,11 @@ fn plot_peaks<'a>(
         PlotKind::RadiativeHeatFlux => vec![q(&s.peak_radiative_heat_flux)],
         PlotKind::TotalHeatFlux => vec![q(&s.peak_total_heat_flux)],
         PlotKind::DynamicPressure => vec![(
-            format!("max q {:.1} kPa", s.peak_dynamic_pressure.value / 1e3),
+            trf(
+                lang,
+                "figure.max_q",
+                &[("q", &format!("{:.1}", s.peak_dynamic_pressure.value / 1e3))],
+            ),
             &s.peak_dynamic_pressure,
             theme.deceleration,
         )],
@@ -431,22 +469,23 @@ fn plot_peaks<'a>(
 }
 
 /// One curve per acceleration term of the current run.
-fn term_curves(current: &Curve, theme: &Theme) -> Vec<Curve> {
+fn term_curves(current: &Curve, theme: &Theme, lang: Lang) -> Vec<Curve> {
     let names = [
-        "lift",
-        "drag",
-        "gravity",
-        "centrifugal V²/r",
-        "Coriolis 2ωV",
-        "transport ω²r",
-    ];
+        "figure.term.lift",
+        "figure.term.drag",
+        "figure.term.gravity",
+        "figure.term.centrifugal",
+        "figure.term.coriolis",
+        "figure.term.transport",
+    ]
+    .map(|k| tr(lang, k));
     let colors = [
         theme.curves[0],
         theme.heating,
         theme.curves[2],
         theme.curves[1],
         theme.deceleration,
-        theme.curves[4],
+        theme.theory,
     ];
     (0..6)
         .map(|i| {

@@ -6,6 +6,7 @@ use egui_plot::{LineStyle, PlotPoint, PlotPoints, Polygon, Text, VLine};
 
 use super::plots::{PlotKind, PlotSpec, time_x};
 use super::theme::Theme;
+use crate::i18n::tr;
 
 /// The band fill of a phase, by name (so a band keeps its colour whichever bands precede it).
 fn band_color(theme: &Theme, name: &str) -> Color32 {
@@ -66,10 +67,14 @@ pub(crate) fn draw_bands(
             // axis, its right edge in the right half): a label wider than its band then runs
             // into the neighbouring band, not off the plot.
             let left_half = 0.5 * (x0 + x1) < x(first.t0_s) + 0.5 * span;
+            let name = tr(
+                spec.lang,
+                &format!("figure.phase.{}", b.name.replace(' ', "_")),
+            );
             let (at, anchor, text) = if left_half {
-                (x0, egui::Align2::LEFT_TOP, format!(" {}", b.name))
+                (x0, egui::Align2::LEFT_TOP, format!(" {name}"))
             } else {
-                (x1, egui::Align2::RIGHT_TOP, format!("{} ", b.name))
+                (x1, egui::Align2::RIGHT_TOP, format!("{name} "))
             };
             p.text(
                 Text::new("", PlotPoint::new(at, top), text)

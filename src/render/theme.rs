@@ -146,7 +146,7 @@ impl Theme {
                 ],
                 theory: Color32::from_rgb(240, 240, 240),
                 heating: Color32::from_rgb(255, 120, 80),
-                deceleration: Color32::from_rgb(220, 140, 190),
+                deceleration: Color32::from_rgb(160, 120, 230),
                 start: Color32::from_rgb(110, 210, 110),
                 stop: Color32::from_rgb(240, 240, 240),
                 current: Color32::from_rgb(255, 200, 60),
