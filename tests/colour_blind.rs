@@ -104,7 +104,14 @@ fn the_figures_colours_survive_colour_blindness() {
         let sets: [(&str, Vec<Color32>); 4] = [
             (
                 "the terms plot's six curves",
-                vec![t.curves[0], t.heating, t.curves[2], t.curves[1], t.deceleration, t.theory],
+                vec![
+                    t.curves[0],
+                    t.heating,
+                    t.curves[2],
+                    t.curves[1],
+                    t.deceleration,
+                    t.theory,
+                ],
             ),
             (
                 "curves and the closed form",
