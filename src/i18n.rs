@@ -60,7 +60,7 @@ impl Lang {
             if let Ok(v) = self.source().parse::<toml::Table>() {
                 for (section, prefix) in [("app", ""), ("figure", "figure"), ("core", "core")] {
                     if let Some(toml::Value::Table(t)) = v.get(section) {
-                        flatten(prefix, t, &mut out);
+                        let _ = flatten(prefix, t, &mut out);
                     }
                 }
             }
@@ -69,7 +69,13 @@ impl Lang {
     }
 }
 
-fn flatten(prefix: &str, t: &toml::Table, out: &mut HashMap<String, String>) {
+/// Every string of `t` under `prefix`, keyed `prefix.a.b`; a value that is not a string or a
+/// table is an error naming its key (the tests read the whole files through this).
+pub fn flatten(
+    prefix: &str,
+    t: &toml::Table,
+    out: &mut HashMap<String, String>,
+) -> Result<(), String> {
     for (k, v) in t {
         let key = if prefix.is_empty() {
             k.clone()
@@ -80,10 +86,11 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut HashMap<String, String>) {
             toml::Value::String(s) => {
                 out.insert(key, s.clone());
             }
-            toml::Value::Table(t) => flatten(&key, t, out),
-            _ => {}
+            toml::Value::Table(t) => flatten(&key, t, out)?,
+            other => return Err(format!("{key} is {other:?}, not a string")),
         }
     }
+    Ok(())
 }
 
 /// Shown for a string no table has (the tests keep every key in English).

@@ -8,33 +8,17 @@ use std::collections::{BTreeMap, HashMap};
 use edla::app::i18n::{Lang, source_of, tr, translate};
 use edla::app::lessons::{Block, Manifest};
 
-/// Every string of a table, flattened to `a.b.c`.
+/// Every string of a table, flattened to `a.b.c` (a value that is not a string fails).
 fn strings(lang: Lang) -> BTreeMap<String, String> {
-    fn walk(prefix: &str, t: &toml::Table, out: &mut BTreeMap<String, String>) {
-        for (k, v) in t {
-            let key = if prefix.is_empty() {
-                k.clone()
-            } else {
-                format!("{prefix}.{k}")
-            };
-            match v {
-                toml::Value::String(s) => {
-                    out.insert(key, s.clone());
-                }
-                toml::Value::Table(t) => walk(&key, t, out),
-                other => panic!("{key} is {other:?}, not a string"),
-            }
-        }
-    }
     let table: toml::Table = source_of(lang)
         .parse()
         .unwrap_or_else(|e| panic!("i18n/{}.toml: {e}", lang.id()));
-    let mut out = BTreeMap::new();
-    walk("", &table, &mut out);
-    out
+    let mut out = HashMap::new();
+    edla::i18n::flatten("", &table, &mut out)
+        .unwrap_or_else(|e| panic!("i18n/{}.toml: {e}", lang.id()));
+    out.into_iter().collect()
 }
 
-/// The `{name}`s of a string, outside its inline TeX `\( … \)` (whose braces are TeX's).
 fn placeholders(s: &str) -> Vec<String> {
     let mut prose = String::new();
     let mut rest = s;
