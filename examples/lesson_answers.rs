@@ -7,14 +7,11 @@ fn main() -> Result<(), String> {
     let mut out = serde_json::Map::new();
     for l in &manifest.lesson {
         for t in &l.task {
-            let sim = l
-                .sim
-                .iter()
-                .find(|s| s.id == t.sim)
+            let (st, refused) = l
+                .state_for(t)
                 .ok_or(format!("{}: no sim {}", l.id, t.sim))?;
-            let mut st = edla::app::url::state_from_query(&sim.query);
-            for (k, v) in &t.when {
-                edla::app::api::set_value(&mut st, k, &v.value())?;
+            if let Some(e) = refused.first() {
+                return Err(format!("{}/{}: {e}", l.id, t.id));
             }
             let v = match edla::app::api::get(&st, &t.output)? {
                 edla::app::api::Value::Number(x) => x,

@@ -97,3 +97,20 @@ fn out_of_reach_and_unneeded_stages_are_stated() {
         Err(StagingError::StageNotNeeded { .. })
     ));
 }
+
+/// The lesson 3.5 closed form for N identical stages: the payload fraction
+/// m_pl/m_0 = ((e^(−Δv/(N c)) − ε)/(1 − ε))^N equals the Lagrange solution's, to 1e-9 (both exact).
+#[test]
+fn identical_stages_payload_fraction_has_the_lessons_closed_form() {
+    for (n, isp, eps, dv) in [
+        (2, 266.5, 0.3, 3000.0),
+        (3, 320.0, 0.12, 9000.0),
+        (4, 300.0, 0.1, 9500.0),
+    ] {
+        let s = vec![StageSpec::from_isp(isp, eps); n];
+        let opt = optimal(dv, &s, 1000.0).unwrap();
+        let c = s[0].exhaust_speed_m_s;
+        let closed = (((-dv / (n as f64 * c)).exp() - eps) / (1.0 - eps)).powi(n as i32);
+        close("payload fraction", opt.payload_fraction, closed, 1e-9);
+    }
+}

@@ -230,13 +230,11 @@ pub fn set(st: &mut AppState, key: &str, value: f64) -> Result<(), String> {
 pub fn set_value(st: &mut AppState, key: &str, value: &Value) -> Result<(), String> {
     match (key, value) {
         ("model", Value::Text(v)) => {
-            let m = crate::sim::world::PlanetModel::ALL
-                .into_iter()
-                .find(|m| m.id() == v)
+            st.model = crate::sim::world::PlanetModel::by_id(v)
                 .ok_or_else(|| format!("model = {v:?}: allowed rotating, non-rotating, flat"))?;
-            st.model = m;
         }
         ("planet", Value::Text(v)) => {
+            // Exactly as the URL's `planet=` takes it (an id, case and all).
             let p = crate::sim::planet::PLANETS
                 .iter()
                 .find(|p| p.id == v)
@@ -263,11 +261,8 @@ pub fn set_value(st: &mut AppState, key: &str, value: &Value) -> Result<(), Stri
 /// `edla:update` event carries.
 pub fn outputs_json(st: &AppState) -> String {
     let mut m = serde_json::Map::new();
-    for i in INPUTS {
-        m.insert(
-            i.key.into(),
-            json_number(Input::by_key(i.key).map(|i| st.input(i))),
-        );
+    for i in Input::ALL {
+        m.insert(i.spec().key.into(), json_number(Some(st.input(i))));
     }
     for o in OUTPUTS {
         m.insert(o.key.into(), json_number((o.value)(st)));

@@ -8,7 +8,7 @@
 use serde::Deserialize;
 
 use super::api;
-use super::inputs::Input;
+use super::state::AppState;
 use super::url::state_from_query;
 
 /// The manifest's text, compiled in.
@@ -113,6 +113,26 @@ impl std::fmt::Display for Setting {
     }
 }
 
+impl Lesson {
+    /// Where task `t`'s answer is defined: its simulator's URL state with the task's inputs
+    /// set (what the page's "set the simulator for me" does), and the sets refused; `None`
+    /// when the lesson has no such simulator.
+    pub fn state_for(&self, t: &Task) -> Option<(AppState, Vec<String>)> {
+        let mut st = state_from_query(&self.sim_of(t)?.query);
+        let refused = t
+            .when
+            .iter()
+            .filter_map(|(key, at)| api::set_value(&mut st, key, &at.value()).err())
+            .collect();
+        Some((st, refused))
+    }
+
+    /// The simulator a task uses.
+    pub fn sim_of(&self, t: &Task) -> Option<&Sim> {
+        self.sim.iter().find(|s| s.id == t.sim)
+    }
+}
+
 impl Manifest {
     /// The compiled-in manifest.
     pub fn load() -> Result<Self, String> {
@@ -154,43 +174,24 @@ impl Manifest {
 
     fn check_task(&self, l: &Lesson, t: &Task) -> Vec<String> {
         let mut errors = Vec::new();
-        let Some(sim) = l.sim.iter().find(|s| s.id == t.sim) else {
+        let Some((st, refused)) = l.state_for(t) else {
             return vec![format!("task {}: no sim {:?}", t.id, t.sim)];
         };
         if t.when.is_empty() {
             errors.push(format!("task {}: `when` names no input", t.id));
         }
-        for (key, at) in &t.when {
-            match (Input::by_key(key), at) {
-                (Some(input), Setting::Number(x)) => {
-                    if let Err(e) = input.spec().check(*x) {
-                        errors.push(format!("task {}: {e}", t.id));
-                    }
-                }
-                (None, Setting::Text(_)) if key == "model" || key == "planet" => {}
-                _ => errors.push(format!(
-                    "task {}: {key} = {at}: allowed a slider's key with a number, or model or \
-                     planet with a word",
-                    t.id
-                )),
-            }
-        }
         if !(t.good_percent > 0.0 && t.good_percent <= 100.0) {
             errors.push(format!("task {}: good_percent must be in (0, 100]", t.id));
         }
-        // The answer must exist where the student is sent: fly it.
-        let mut st = state_from_query(&sim.query);
+        // The answer must exist where the student is sent: fly it (a set refused names its key
+        // and what it allows: an input out of range, a word for a slider, a number for a model).
+        errors.extend(refused.into_iter().map(|e| format!("task {}: {e}", t.id)));
         let place = t
             .when
             .iter()
             .map(|(k, v)| format!("{k} = {v}"))
             .collect::<Vec<_>>()
             .join(", ");
-        for (key, at) in &t.when {
-            if let Err(e) = api::set_value(&mut st, key, &at.value()) {
-                errors.push(format!("task {}: {e}", t.id));
-            }
-        }
         if let Err(e) = api::get(&st, &t.output) {
             errors.push(format!("task {}: at {place}: {e}", t.id));
         }

@@ -103,7 +103,7 @@ pub fn state_from_query(query: &str) -> AppState {
                     PLANETS.map(|p| p.id).join(", ")
                 ))),
             },
-            "model" => match PlanetModel::ALL.into_iter().find(|m| m.id() == v) {
+            "model" => match PlanetModel::by_id(v) {
                 Some(m) => s.model = m,
                 None => notices.push(bad("allowed: rotating, non-rotating, flat")),
             },

@@ -35,6 +35,11 @@ impl PlanetModel {
 
     /// All models, in the order the lecture notes take them.
     pub const ALL: [PlanetModel; 3] = [Self::Rotating, Self::NonRotating, Self::Flat];
+
+    /// The model named `id` (`rotating`, `non-rotating`, `flat`).
+    pub fn by_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.id() == id)
+    }
 }
 
 /// The environment and vehicle of one simulation.

@@ -30,7 +30,7 @@ const UNITS = [
   ['_km_s', 'km/s'], ['_m_s', 'm/s'], ['_w_cm2', 'W/cm²'], ['_j_cm2', 'J/cm²'], ['_kg_m2', 'kg/m²'],
   ['_kpa', 'kPa'], ['_km', 'km'], ['_kg', 'kg'], ['_deg', '°'], ['_g', 'g'], ['_s', 's'], ['_m', 'm'],
 ];
-export const unitOf = (key) => (UNITS.find(([suffix]) => key.endsWith(suffix)) ?? [null, ''])[1];
+const unitOf = (key) => (UNITS.find(([suffix]) => key.endsWith(suffix)) ?? [null, ''])[1];
 
 const missing = [];
 function t(lang, section, key) {

@@ -51,7 +51,6 @@ export async function lessonChecks({ context, base, check, out, repo }) {
       await Promise.all(frames.map((f) => f.waitForFunction(() => window.__edla_ready === true, null, { timeout: 180_000 }).catch(() => {})));
       const ready = await Promise.all(frames.map((f) => f.evaluate(() => window.__edla_ready === true)));
       check(ready.length > 0 && ready.every(Boolean), `${what}: its simulators run`, `${ready.length} of them`);
-      const results = [];
       for (const t of tasks) {
         const task = page.locator(`#task-${t}`);
         const input = task.locator('.prediction');
@@ -90,9 +89,8 @@ export async function lessonChecks({ context, base, check, out, repo }) {
           && Math.abs(got - want) <= 1e-9 * Math.abs(want) && good.state === 'good' && off.state === 'off' && moved.state === 'move';
         check(ok, `${what}: task ${t} answered through the page`,
           `${refused.state} → ${move.state} → ${compared.state} (simulator ${got}, native ${want}) → typed "${typed}": ${good.state}, ×2: ${off.state} → slider moved: ${moved.state}`);
-        results.push(good.text);
       }
-      await task0Shot(page, join(out, `lesson-${lang}-${id}.png`));
+      await screenshot(page, join(out, `lesson-${lang}-${id}.png`));
       await page.addScriptTag({ content: AXE });
       const axe = await page.evaluate(async () => {
         const r = await window.axe.run({ exclude: [['iframe']] }, { resultTypes: ['violations'] });
@@ -107,7 +105,7 @@ export async function lessonChecks({ context, base, check, out, repo }) {
   }
 }
 
-async function task0Shot(page, file) {
+async function screenshot(page, file) {
   await page.screenshot({ path: file, fullPage: true });
   console.log(`     screenshot: ${file}`);
 }
