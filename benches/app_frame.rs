@@ -12,7 +12,13 @@ use edla::app::{AppState, Platform, UiState, app_ui};
 struct NoFiles;
 
 impl Platform for NoFiles {
-    fn save(&mut self, name: &str, _bytes: &[u8], _mime: &str) -> String {
+    fn save(
+        &mut self,
+        name: &str,
+        _bytes: &[u8],
+        _mime: &str,
+        _lang: edla::app::i18n::Lang,
+    ) -> String {
         format!("(not saved: {name})")
     }
     fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {

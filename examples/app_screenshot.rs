@@ -7,7 +7,13 @@ use edla::render::{Gpu, OffscreenRenderer, Theme};
 struct NoFiles;
 
 impl Platform for NoFiles {
-    fn save(&mut self, name: &str, _bytes: &[u8], _mime: &str) -> String {
+    fn save(
+        &mut self,
+        name: &str,
+        _bytes: &[u8],
+        _mime: &str,
+        _lang: edla::app::i18n::Lang,
+    ) -> String {
         format!("(not saved: {name})")
     }
     fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {

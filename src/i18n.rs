@@ -106,6 +106,33 @@ pub fn tr(lang: Lang, key: &str) -> &'static str {
         .map_or(MISSING, String::as_str)
 }
 
+/// The string `key` in `lang` or in English, `None` where neither has it (for optional
+/// entries such as the glossary of names).
+pub fn lookup(lang: Lang, key: &str) -> Option<&'static str> {
+    lang.table()
+        .get(key)
+        .or_else(|| Lang::En.table().get(key))
+        .map(String::as_str)
+}
+
+/// A name written in a scenario (a vehicle, a stage, a parachute: `first stage`, `2 drogues`)
+/// in `lang`: the `[figure.name]` glossary's entry, else the name as written. The glossary is
+/// only in the translations: English names are the scenario files' own.
+pub fn name_in(lang: Lang, name: &str) -> String {
+    lookup(lang, &format!("figure.name.{name}")).map_or_else(|| name.to_string(), str::to_string)
+}
+
+/// The form of the equations `model_id` (`rotating`, `non-rotating`, `flat`) as the figure and
+/// the app name it in `lang`.
+pub fn model_in(lang: Lang, model_id: &str) -> &'static str {
+    tr(lang, &format!("figure.model.{model_id}"))
+}
+
+/// The planet named in `lang` (`[figure.planet]` by its id), else its own name.
+pub fn planet_in(lang: Lang, planet: &crate::sim::planet::Planet) -> &'static str {
+    lookup(lang, &format!("figure.planet.{}", planet.id)).unwrap_or(planet.name)
+}
+
 /// `tr` with each `{name}` replaced by its value in `vars`.
 pub fn trf(lang: Lang, key: &str, vars: &[(&str, &dyn std::fmt::Display)]) -> String {
     let mut s = tr(lang, key).to_string();

@@ -125,7 +125,13 @@ impl egui::DroppedFile for DiskFile {
 struct NoFiles;
 
 impl edla::app::Platform for NoFiles {
-    fn save(&mut self, name: &str, _bytes: &[u8], _mime: &str) -> String {
+    fn save(
+        &mut self,
+        name: &str,
+        _bytes: &[u8],
+        _mime: &str,
+        _lang: edla::app::i18n::Lang,
+    ) -> String {
         format!("not saved: {name}")
     }
     fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {

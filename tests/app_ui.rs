@@ -15,7 +15,13 @@ struct TestPlatform {
 }
 
 impl Platform for TestPlatform {
-    fn save(&mut self, name: &str, bytes: &[u8], _mime: &str) -> String {
+    fn save(
+        &mut self,
+        name: &str,
+        bytes: &[u8],
+        _mime: &str,
+        _lang: edla::app::i18n::Lang,
+    ) -> String {
         self.saved.push((name.to_string(), bytes.to_vec()));
         format!("saved {name}")
     }

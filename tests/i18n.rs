@@ -41,7 +41,14 @@ fn placeholders(s: &str) -> Vec<String> {
 #[test]
 fn italian_has_exactly_the_english_keys_and_placeholders() {
     let (en, it) = (strings(Lang::En), strings(Lang::It));
-    let extra: Vec<_> = it.keys().filter(|k| !en.contains_key(*k)).collect();
+    // The glossary of the presets' names is only in the translations (English names are the
+    // scenario files' own); `the_glossary_names_only_what_the_presets_write` checks it.
+    let extra: Vec<_> = it
+        .keys()
+        .filter(|k| {
+            !en.contains_key(*k) && !k.starts_with("figure.name.") && !k.starts_with("app.preset.")
+        })
+        .collect();
     assert!(
         extra.is_empty(),
         "it.toml has keys en.toml lacks: {extra:?}"
@@ -141,11 +148,25 @@ fn every_key_the_app_names_is_in_english() {
         "descent",
         "stop",
         "events",
+        "figure",
+        "core",
     ];
     let mut missing = Vec::new();
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/app");
-    for f in std::fs::read_dir(dir).unwrap() {
-        let path = f.unwrap().path();
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
+    let mut files = Vec::new();
+    let mut dirs = vec![std::path::PathBuf::from(root)];
+    while let Some(d) = dirs.pop() {
+        for f in std::fs::read_dir(d).unwrap() {
+            let path = f.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                files.push(path);
+            }
+        }
+    }
+    assert!(files.len() > 50, "the source files were not found");
+    for path in files {
         let text = std::fs::read_to_string(&path).unwrap();
         for lit in text.split('"').skip(1).step_by(2) {
             let Some((section, rest)) = lit.split_once('.') else {
@@ -155,7 +176,10 @@ fn every_key_the_app_names_is_in_english() {
                 && rest
                     .chars()
                     .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || "_-.".contains(c));
-            if sections.contains(&section)
+            // Outside the app a dotted literal may be a scenario's field (`descent.engine`):
+            // there only the figure's and the core's tables are looked for.
+            let in_app = path.components().any(|c| c.as_os_str() == "app");
+            if (sections.contains(&section) && (in_app || ["figure", "core"].contains(&section)))
                 && key_like
                 && !lit.ends_with('.')
                 && !en.contains_key(lit)
@@ -217,10 +241,126 @@ fn every_key_the_app_names_is_in_english() {
         }
     }
     for q in edla::render::path_colour::PathQuantity::ALL {
-        let k = format!("globe.colour_{}", q.id());
-        if !en.contains_key(&k) {
-            missing.push(k);
+        let mut keys = vec![format!("globe.colour_{}", q.id())];
+        if q != edla::render::path_colour::PathQuantity::Plain {
+            keys.push(format!("figure.colour.{}", q.id()));
         }
+        missing.extend(keys.into_iter().filter(|k| !en.contains_key(k)));
     }
+    // The names the figure builds from an identifier.
+    let mut built: Vec<String> = edla::sim::world::PlanetModel::ALL
+        .iter()
+        .map(|m| format!("figure.model.{}", m.id()))
+        .collect();
+    built.extend(
+        edla::sim::planet::PLANETS
+            .iter()
+            .map(|p| format!("figure.planet.{}", p.id)),
+    );
+    built.extend(
+        [
+            "ideal", "pressure", "gravity", "drag", "steering", "achieved",
+        ]
+        .iter()
+        .map(|b| format!("figure.waterfall.{b}")),
+    );
+    built.extend(
+        ["gravity-turn", "constant-thrust", "apollo"]
+            .iter()
+            .map(|g| format!("figure.guidance.{g}")),
+    );
+    built.extend(
+        edla::sim::trajectory::EventKind::ALL
+            .iter()
+            .map(|e| format!("event.{}", e.id())),
+    );
+    missing.extend(built.into_iter().filter(|k| !en.contains_key(k)));
     assert!(missing.is_empty(), "i18n/en.toml [app] lacks {missing:#?}");
+}
+
+/// Every `name = "…"` string of a scenario file, at any depth.
+fn names_in(v: &toml::Value, out: &mut Vec<String>) {
+    match v {
+        toml::Value::Table(t) => {
+            for (k, x) in t {
+                match (k.as_str(), x) {
+                    ("name", toml::Value::String(s)) => out.push(s.clone()),
+                    _ => names_in(x, out),
+                }
+            }
+        }
+        toml::Value::Array(a) => a.iter().for_each(|x| names_in(x, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn the_glossary_names_only_what_the_presets_write() {
+    let mut names = Vec::new();
+    for p in edla::sim::PRESETS {
+        let t: toml::Table = p.toml.parse().unwrap();
+        names_in(&toml::Value::Table(t), &mut names);
+    }
+    assert!(names.len() > 30, "the presets' names were not found");
+    let it = strings(Lang::It);
+    let glossary: Vec<&str> = it
+        .keys()
+        .filter_map(|k| k.strip_prefix("figure.name."))
+        .collect();
+    assert!(!glossary.is_empty());
+    for g in &glossary {
+        assert!(
+            names.iter().any(|n| n == g),
+            "it.toml [figure.name] translates {g:?}, which no preset writes"
+        );
+    }
+    // The generic words of the presets' stages and parachutes are translated.
+    for n in ["first stage", "second stage", "main", "drogue", "3 mains"] {
+        assert!(glossary.contains(&n), "[figure.name] lacks {n:?}");
+        assert_ne!(edla::i18n::name_in(Lang::It, n), n);
+    }
+    assert_eq!(edla::i18n::name_in(Lang::It, "Hayabusa"), "Hayabusa");
+    // Every preset's description is translated, and only the presets'.
+    let described: Vec<&str> = it
+        .keys()
+        .filter_map(|k| k.strip_prefix("app.preset."))
+        .collect();
+    let ids: Vec<&str> = edla::sim::PRESETS.iter().map(|p| p.id).collect();
+    for d in &described {
+        assert!(
+            ids.contains(d),
+            "it.toml [app.preset] describes {d:?}, no preset"
+        );
+    }
+    for id in &ids {
+        assert!(described.contains(id), "it.toml [app.preset] lacks {id:?}");
+    }
+    assert_eq!(edla::i18n::name_in(Lang::En, "first stage"), "first stage");
+}
+
+#[test]
+fn a_links_notices_are_in_the_links_language() {
+    use edla::app::url::state_from_query;
+    // `lang=` may stand anywhere in the link: the notices before it are in its language too.
+    let q = "flight_path_deg=-95&view=map&fuel=3&lang=it";
+    let it = state_from_query(q).notices;
+    let en = state_from_query(&q.replace("lang=it", "lang=en")).notices;
+    assert_eq!(it.len(), 3, "{it:?}");
+    assert_eq!(en.len(), 3, "{en:?}");
+    assert!(
+        it[0].starts_with("flight_path_deg = -95: fuori intervallo: ammesso ["),
+        "{}",
+        it[0]
+    );
+    assert!(it[0].ends_with("; ignorato"), "{}", it[0]);
+    assert!(en[0].contains("out of range: allowed ["), "{}", en[0]);
+    assert_eq!(it[1], "view=\"map\": ammessi: globe, plots, all; ignorato");
+    assert!(
+        it[2].starts_with("fuel: parametro sconosciuto (ammessi: "),
+        "{}",
+        it[2]
+    );
+    // The range itself is the same in both.
+    let range = |s: &str| s[s.find('[').unwrap()..=s.find(']').unwrap()].to_string();
+    assert_eq!(range(&it[0]), range(&en[0]));
 }

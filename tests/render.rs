@@ -170,6 +170,7 @@ fn snapshot_montecarlo_figure() {
         &faint,
         View::All,
         Theme::new(ThemeKind::Light),
+        edla::i18n::Lang::En,
     );
     assert_snapshot("fire-ii-montecarlo", &render(&g, &fig, 4));
 }
@@ -195,6 +196,7 @@ fn the_monte_carlo_globe_frames_the_landing_area() {
         &[],
         View::All,
         Theme::new(ThemeKind::Light),
+        edla::i18n::Lang::En,
     );
     let size = Vec2::splat(600.0);
     let span = |cam: &edla::render::camera::OrbitCamera| {

@@ -168,7 +168,7 @@ fn snapshot_follow_camera_over_the_bahamas() {
 fn the_atmosphere_limb_is_one_exaggerated_scale_height() {
     use edla::render::scene::GlobeScene;
     let earth = preset("fire-ii").unwrap().scenario().run();
-    let scene = GlobeScene::with_exaggeration(&earth, None, Some(5.0));
+    let scene = GlobeScene::with_exaggeration(&earth, None, Some(5.0), edla::i18n::Lang::En);
     let (rho, h_km) = scene.atmosphere.expect("Earth has an atmosphere");
     assert!((rho - (1.0 + 5.0 * 7.2 / 6378.137)).abs() < 1e-6, "{rho}");
     assert!((h_km - 7.2).abs() < 1e-6);

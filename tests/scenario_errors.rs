@@ -277,3 +277,22 @@ fn extreme_values_never_panic_or_give_nan() {
         }
     }
 }
+
+/// A value out of range is said in the app's language too (`[core.error]`), naming the same
+/// key and range; in English it is the core's own message.
+#[test]
+fn a_range_error_is_said_in_italian_with_its_key_and_range() {
+    use edla::i18n::Lang;
+    let e = err(&with("mass_kg = 86.5", "mass_kg = -5.0"));
+    assert_eq!(e.describe_in(Lang::En), e.to_string());
+    let it = e.describe_in(Lang::It);
+    assert!(it.starts_with("vehicle.mass_kg: -5 "), "{it}");
+    assert!(
+        it.contains("fuori dall'intervallo ammesso [0.001, "),
+        "{it}"
+    );
+    assert!(it.contains(" kg"), "{it}");
+    // An error of another kind keeps the core's words and its key.
+    let other = err(&with("mass_kg = 86.5", "mass_kg = \"heavy\""));
+    assert_eq!(other.describe_in(Lang::It), other.to_string());
+}

@@ -1,7 +1,7 @@
 //! The about box: what EDLA is, the graphics it runs on, the sources of its maps and the
 //! licences.
 
-use super::i18n::{tr, trf};
+use super::i18n::{planet_in, tr, trf};
 use super::state::AppState;
 use super::ui::UiState;
 
@@ -24,11 +24,11 @@ pub(crate) fn about_box(ui: &egui::Ui, st: &AppState, us: &mut UiState) {
             ui.label(trf(l, "about.graphics", &[("graphics", &us.graphics)]));
             let planet = st.current.world.planet.id;
             ui.label(match crate::render::imagery::credit(planet) {
-                Some(c) => format!("{}: {c}", st.current.world.planet.name),
+                Some(c) => format!("{}: {c}", planet_in(l, &st.current.world.planet)),
                 None => trf(
                     l,
                     "about.no_map",
-                    &[("planet", &st.current.world.planet.name)],
+                    &[("planet", &planet_in(l, &st.current.world.planet))],
                 ),
             });
             ui.label(tr(l, "about.maps"));

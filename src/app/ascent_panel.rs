@@ -115,7 +115,7 @@ pub fn ascent_equations(ui: &mut egui::Ui, st: &AppState) {
             ],
         ));
     }
-    ui.label(RichText::new(crate::render::ascent_view::ascent_outcome(t)).strong());
+    ui.label(RichText::new(crate::render::ascent_view::ascent_outcome(t, l)).strong());
 }
 
 /// The summary strip's ascent figures: max-Q, peak load, the orbit or apogee, the Δv achieved.
@@ -152,7 +152,7 @@ pub fn ascent_summary(ui: &mut egui::Ui, st: &AppState) {
     )
     .on_hover_text(tr(l, "ascent.peak_g_tip"));
     ui.separator();
-    ui.label(RichText::new(crate::render::ascent_view::ascent_outcome(t)).strong())
+    ui.label(RichText::new(crate::render::ascent_view::ascent_outcome(t, l)).strong())
         .on_hover_text(tr(l, "ascent.outcome_tip"));
     ui.separator();
     if let Some(b) = &st.delta_v_budget {

@@ -3,7 +3,7 @@
 
 use egui::RichText;
 
-use super::i18n::{tr, trf};
+use super::i18n::{name_in, tr, trf};
 use super::state::AppState;
 use crate::sim::units::{G0_M_S2, m_to_km};
 
@@ -142,10 +142,10 @@ pub fn event_buttons(ui: &mut egui::Ui, st: &mut AppState) {
             if !e.kind.is_descent() && !e.kind.is_ascent() {
                 continue;
             }
-            let name = st.current.event_item(e);
-            let text = match name {
-                Some(n) => format!("{} ({n}) {:.0} s", e.kind.id(), e.t_s),
-                None => format!("{} {:.0} s", e.kind.id(), e.t_s),
+            let kind = tr(l, &format!("event.{}", e.kind.id()));
+            let text = match st.current.event_item(e) {
+                Some(n) => format!("{kind} ({}) {:.0} s", name_in(l, n), e.t_s),
+                None => format!("{kind} {:.0} s", e.t_s),
             };
             if ui
                 .small_button(text)

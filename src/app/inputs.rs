@@ -200,12 +200,24 @@ impl Input {
 impl InputSpec {
     /// Checks a value against the range; the error names the key and the range.
     pub fn check(&self, v: f64) -> Result<f64, String> {
+        self.check_in(v, crate::i18n::Lang::En)
+    }
+
+    /// [`Self::check`] with the refusal in `lang`.
+    pub fn check_in(&self, v: f64, lang: crate::i18n::Lang) -> Result<f64, String> {
         if v.is_finite() && v >= self.min && v <= self.max {
             Ok(v)
         } else {
-            Err(format!(
-                "{} = {v}: out of range: allowed [{}, {}] {}",
-                self.key, self.min, self.max, self.unit
+            Err(crate::i18n::trf(
+                lang,
+                "notice.out_of_range",
+                &[
+                    ("key", &self.key),
+                    ("value", &v),
+                    ("min", &self.min),
+                    ("max", &self.max),
+                    ("unit", &self.unit),
+                ],
             ))
         }
     }

@@ -116,6 +116,7 @@ impl AppState {
             &faint,
             self.view,
             Theme::new(self.theme),
+            self.lang,
         ))
     }
 }

@@ -1,5 +1,6 @@
 //! The native window: `edla app`.
 
+use super::i18n::{Lang, trf};
 use super::{AppState, EdlaApp, Platform};
 use crate::render::{Figure, Gpu, OffscreenRenderer, Theme};
 
@@ -10,10 +11,45 @@ pub struct NativePlatform {
 }
 
 impl Platform for NativePlatform {
-    fn save(&mut self, name: &str, bytes: &[u8], _mime: &str) -> String {
+    fn save(&mut self, name: &str, bytes: &[u8], _mime: &str, lang: Lang) -> String {
         match std::fs::write(name, bytes) {
-            Ok(()) => format!("wrote {name}"),
-            Err(e) => format!("{name}: cannot write: {e}"),
+            Ok(()) => trf(lang, "status.wrote", &[("name", &name)]),
+            Err(e) => trf(
+                lang,
+                "status.cannot_write",
+                &[("name", &name), ("error", &e)],
+            ),
+        }
+    }
+
+    /// Opens the built lessons (`web/dist/lessons/<lang>/index.html`, under the working folder
+    /// or the source tree) in the system's browser.
+    fn open_lessons(&mut self, lang: Lang) -> String {
+        let rel = format!("web/dist/lessons/{}/index.html", lang.id());
+        let found = [
+            std::path::PathBuf::from(&rel),
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel),
+        ]
+        .into_iter()
+        .find(|p| p.is_file());
+        let Some(page) = found else {
+            return trf(lang, "status.lessons_not_here", &[("lang", &lang.id())]);
+        };
+        let opener = if cfg!(target_os = "macos") {
+            "open"
+        } else if cfg!(windows) {
+            "explorer"
+        } else {
+            "xdg-open"
+        };
+        let url = page.display().to_string();
+        match std::process::Command::new(opener).arg(&page).spawn() {
+            Ok(_) => trf(lang, "status.lessons_opened", &[("url", &url)]),
+            Err(e) => trf(
+                lang,
+                "status.lessons_failed",
+                &[("url", &url), ("error", &e)],
+            ),
         }
     }
 

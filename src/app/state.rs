@@ -201,8 +201,11 @@ impl AppState {
 
     /// Loads a scenario file's text (an import); errors are returned for the page to show.
     pub fn load_toml(&mut self, name: &str, text: &str) -> Result<(), String> {
-        let file = parse_file(text).map_err(|e| format!("{name}: {e}"))?;
-        let sc = file.validate(None).map_err(|e| format!("{name}: {e}"))?;
+        let lang = self.lang;
+        let file = parse_file(text).map_err(|e| format!("{name}: {}", e.describe_in(lang)))?;
+        let sc = file
+            .validate(None)
+            .map_err(|e| format!("{name}: {}", e.describe_in(lang)))?;
         self.base = file;
         self.base_scenario = sc.clone();
         self.preset_id = "imported".into();
@@ -329,7 +332,7 @@ impl AppState {
         self.monte_carlo = None;
         match self.scenario_file().validate(None) {
             Err(e) => {
-                self.error = Some(e.to_string());
+                self.error = Some(e.describe_in(self.lang));
                 return;
             }
             Ok(mut sc) => {
@@ -351,10 +354,10 @@ impl AppState {
                 if self.current.stop_reason == crate::sim::trajectory::StopReason::StepLimit
                     && file_max_steps > APP_MAX_STEPS
                 {
-                    let notice = format!(
-                        "stopped at the app's limit of {APP_MAX_STEPS} steps (the file allows \
-                         {file_max_steps}: a longer run would hold the page); the command line \
-                         flies it in full"
+                    let notice = crate::i18n::trf(
+                        self.lang,
+                        "notice.step_limit",
+                        &[("limit", &APP_MAX_STEPS), ("file", &file_max_steps)],
                     );
                     self.run_notice = Some(notice);
                 } else {
@@ -404,10 +407,15 @@ impl AppState {
             self.figure.set_lang(self.lang);
             return;
         }
-        let mut overlays: Vec<(String, &Trajectory)> =
-            self.variants.iter().map(|(l, t)| (l.clone(), t)).collect();
+        let lang = self.lang;
+        let mut overlays: Vec<(String, &Trajectory)> = self
+            .variants
+            .iter()
+            .map(|(l, t)| (crate::sim::compare::overlay_label_in(lang, l), t))
+            .collect();
         if let Some((l, t)) = &self.pinned {
-            overlays.push((format!("pinned: {l}"), t));
+            let label = crate::i18n::trf(lang, "figure.pinned", &[("label", l)]);
+            overlays.push((label, t));
         }
         let end = self.current.summary.final_sample.t_s;
         self.time_s = self.time_s.clamp(0.0, end);

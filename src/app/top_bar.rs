@@ -153,7 +153,9 @@ pub(crate) fn top_bar(
             .clicked()
         {
             us.status = match platform.render_png(st) {
-                Ok(png) => platform.save(&format!("edla-{}.png", st.preset_id), &png, "image/png"),
+                Ok(png) => {
+                    platform.save(&format!("edla-{}.png", st.preset_id), &png, "image/png", l)
+                }
                 Err(e) => trf(l, "top.png_failed", &[("error", &e)]),
             };
         }
@@ -166,6 +168,7 @@ pub(crate) fn top_bar(
                 &format!("edla-{}.csv", st.preset_id),
                 st.current.to_csv().as_bytes(),
                 "text/csv",
+                l,
             );
         }
         if ui
@@ -177,13 +180,14 @@ pub(crate) fn top_bar(
                 &format!("edla-{}.toml", st.preset_id),
                 st.scenario_toml().as_bytes(),
                 "application/toml",
+                l,
             );
         }
         if ui
             .button(tr(l, "top.import"))
             .on_hover_text(tr(l, "top.import_tip"))
             .clicked()
-            && let Err(e) = platform.pick_toml()
+            && let Err(e) = platform.pick_toml(l)
         {
             us.status = e;
         }

@@ -7,7 +7,7 @@ use egui::{Color32, RichText};
 
 use super::analysis::{comparison_table, terms_at_cursor, theory_table};
 use super::equations::equations_ui;
-use super::i18n::{tr, trf};
+use super::i18n::{Lang, model_in, planet_in, tr, trf};
 use super::inputs::Input;
 use super::state::AppState;
 use super::url::query_of;
@@ -20,16 +20,16 @@ use crate::sim::world::PlanetModel;
 /// What the app needs from its platform (native window, browser page, or a test harness).
 pub trait Platform {
     /// Offers a file to the user (native: written to the working folder; web: a download).
-    /// Returns a sentence saying where it went.
-    fn save(&mut self, name: &str, bytes: &[u8], mime: &str) -> String;
+    /// Returns a sentence in `lang` saying where it went.
+    fn save(&mut self, name: &str, bytes: &[u8], mime: &str, lang: Lang) -> String;
     /// Renders the current figure as PNG bytes (the offscreen path), if the platform can.
     fn render_png(&mut self, state: &AppState) -> Result<Vec<u8>, String>;
     /// Shows `query` in the address bar (web) so the page is a share link.
     fn set_query(&mut self, _query: &str) {}
     /// Opens a file picker for a scenario file; the file arrives later through
-    /// [`Platform::take_import`]. An error says what to do instead.
-    fn pick_toml(&mut self) -> Result<(), String> {
-        Err("no file dialog here: drop a .toml scenario file on the window".into())
+    /// [`Platform::take_import`]. An error (in `lang`) says what to do instead.
+    fn pick_toml(&mut self, lang: Lang) -> Result<(), String> {
+        Err(tr(lang, "status.no_dialog").into())
     }
     /// A picked or dropped file's name and text (or why it could not be read), once it has
     /// arrived.
@@ -38,11 +38,8 @@ pub trait Platform {
     }
     /// Opens the lessons in `lang` (web: `lessons/<lang>/index.html` beside the app, in a new
     /// tab). Returns a sentence for the status line.
-    fn open_lessons(&mut self, lang: super::i18n::Lang) -> String {
-        format!(
-            "the lessons are web pages: web/build.sh builds them into web/dist/lessons/{}/index.html",
-            lang.id()
-        )
+    fn open_lessons(&mut self, lang: Lang) -> String {
+        trf(lang, "status.lessons_not_here", &[("lang", &lang.id())])
     }
     /// A file dropped on the page (web: read asynchronously, then handed back by
     /// [`Platform::take_import`]).
@@ -215,7 +212,7 @@ fn handle_imports(
 
 fn import(st: &mut AppState, name: &str, text: &str) -> String {
     match st.load_toml(name, text) {
-        Ok(()) => format!("imported {name}"),
+        Ok(()) => trf(st.lang, "status.imported", &[("name", &name)]),
         Err(e) => e,
     }
 }
@@ -228,7 +225,13 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         .selected_text(&preset_id)
         .show_ui(ui, |ui| {
             for p in PRESETS {
-                ui.selectable_value(&mut preset_id, p.id.to_string(), p.id);
+                ui.selectable_value(&mut preset_id, p.id.to_string(), p.id)
+                    .on_hover_ui(|ui| {
+                        let sc = p.scenario();
+                        ui.strong(crate::i18n::name_in(l, &sc.name));
+                        let own = crate::i18n::lookup(l, &format!("preset.{}", p.id));
+                        ui.label(own.unwrap_or(&sc.description));
+                    });
             }
         })
         .response
@@ -238,11 +241,15 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
     }
     let mut changed = false;
     let mut planet = st.planet.clone();
+    let planet_shown = PLANETS
+        .iter()
+        .find(|p| p.id == planet)
+        .map_or(planet.clone(), |p| planet_in(l, p).to_string());
     egui::ComboBox::from_label(tr(l, "panel.planet"))
-        .selected_text(&planet)
+        .selected_text(planet_shown)
         .show_ui(ui, |ui| {
             for p in PLANETS {
-                ui.selectable_value(&mut planet, p.id.to_string(), p.name);
+                ui.selectable_value(&mut planet, p.id.to_string(), planet_in(l, p));
             }
         })
         .response
@@ -251,7 +258,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         st.planet = planet;
         changed = true;
     }
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(tr(l, "panel.model"))
             .on_hover_text(tr(l, "panel.model_tip"));
         for (m, tip) in [
@@ -260,7 +267,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             (PlanetModel::Flat, "panel.model_flat_tip"),
         ] {
             if ui
-                .radio_value(&mut st.model, m, m.id())
+                .radio_value(&mut st.model, m, model_in(l, m.id()))
                 .on_hover_text(tr(l, tip))
                 .changed()
             {

@@ -2,6 +2,7 @@
 //! &embed=1&theme=light`. Parsing reports every invalid or unknown parameter and ignores it;
 //! the app writes the state back so the address is a share link.
 
+use super::i18n::{tr, trf};
 use super::inputs::{INPUTS, Input};
 use super::state::AppState;
 use crate::render::camera_control::CameraPreset;
@@ -75,6 +76,14 @@ fn decode(s: &str) -> String {
 pub fn state_from_query(query: &str) -> AppState {
     let kv = pairs(query);
     let mut notices = Vec::new();
+    // The notices are written in the link's language, wherever `lang=` stands in it.
+    let lang = kv
+        .iter()
+        .rev()
+        .find(|(k, _)| k == "lang")
+        .and_then(|(_, v)| super::i18n::Lang::parse(v))
+        .unwrap_or_default();
+    let allowed = |list: &str| trf(lang, "notice.allowed", &[("list", &list)]);
     let preset_id = kv
         .iter()
         .find(|(k, _)| k == "preset")
@@ -82,9 +91,13 @@ pub fn state_from_query(query: &str) -> AppState {
     let mut s = match preset_id.as_deref() {
         Some(id) if preset(id).is_some() => AppState::new(id),
         Some(id) => {
-            notices.push(format!(
-                "preset={id:?}: unknown preset (allowed: {}); showing the default",
-                PRESETS.map(|p| p.id).join(", ")
+            notices.push(trf(
+                lang,
+                "notice.unknown_preset",
+                &[
+                    ("value", &format!("{id:?}")),
+                    ("list", &PRESETS.map(|p| p.id).join(", ")),
+                ],
             ));
             AppState::new("")
         }
@@ -93,110 +106,129 @@ pub fn state_from_query(query: &str) -> AppState {
     let mut time = None;
     let mut monte_carlo = None;
     for (k, v) in &kv {
-        let bad = |what: &str| format!("{k}={v:?}: {what}; ignored");
+        let bad = |what: &str| {
+            trf(
+                lang,
+                "notice.ignored",
+                &[("key", k), ("value", &format!("{v:?}")), ("what", &what)],
+            )
+        };
         match k.as_str() {
             "preset" => {}
             "planet" => match PLANETS.iter().find(|p| p.id == v) {
                 Some(p) => s.planet = p.id.to_string(),
-                None => notices.push(bad(&format!(
-                    "allowed: {}",
-                    PLANETS.map(|p| p.id).join(", ")
-                ))),
+                None => notices.push(bad(&allowed(&PLANETS.map(|p| p.id).join(", ")))),
             },
             "model" => match PlanetModel::by_id(v) {
                 Some(m) => s.model = m,
-                None => notices.push(bad("allowed: rotating, non-rotating, flat")),
+                None => notices.push(bad(&allowed("rotating, non-rotating, flat"))),
             },
             "view" => match View::parse(v) {
                 Some(view) => s.view = view,
-                None => notices.push(bad("allowed: globe, plots, all")),
+                None => notices.push(bad(&allowed("globe, plots, all"))),
             },
             "lang" => match super::i18n::Lang::parse(v) {
                 Some(l) => s.lang = l,
-                None => notices.push(bad(&format!(
-                    "allowed: {}",
-                    super::i18n::Lang::ALL.map(|l| l.id()).join(", ")
+                None => notices.push(bad(&allowed(
+                    &super::i18n::Lang::ALL.map(|l| l.id()).join(", "),
                 ))),
             },
             "theme" => match v.as_str() {
                 "light" => s.theme = ThemeKind::Light,
                 "dark" => s.theme = ThemeKind::Dark,
-                _ => notices.push(bad("allowed: light, dark")),
+                _ => notices.push(bad(&allowed("light, dark"))),
             },
             "colour" => match PathQuantity::parse(v) {
                 Ok(q) => s.colour_by = q,
-                Err(_) => notices.push(bad(
-                    "allowed: none, speed, deceleration, heat-flux, altitude",
-                )),
+                Err(_) => {
+                    notices.push(bad(&allowed(&PathQuantity::ALL.map(|q| q.id()).join(", "))))
+                }
             },
             "exaggeration" => match v.parse::<f32>() {
                 Ok(k) if (1.0..=1000.0).contains(&k) => s.exaggeration = Some(k),
-                _ => notices.push(bad("allowed: a factor from 1 to 1000")),
+                _ => notices.push(bad(tr(lang, "notice.factor"))),
             },
             "camera" => match CameraPreset::parse(v) {
                 Ok(c) => s.camera_preset = c,
-                Err(_) => notices.push(bad("allowed: planet, side, follow")),
+                Err(_) => {
+                    notices.push(bad(&allowed(&CameraPreset::ALL.map(|c| c.id()).join(", "))))
+                }
             },
             "time" => match v.as_str() {
                 "log" => s.log_time = Some(true),
                 "linear" => s.log_time = Some(false),
-                _ => notices.push(bad("allowed: log, linear")),
+                _ => notices.push(bad(&allowed("log, linear"))),
             },
             "mc" => match v.parse::<usize>() {
                 Ok(n) if (10..=super::montecarlo::MAX_APP_RUNS).contains(&n) => {
                     monte_carlo = Some(n)
                 }
-                _ => notices.push(bad(&format!(
-                    "a number of runs, allowed [10, {}]",
-                    super::montecarlo::MAX_APP_RUNS
+                _ => notices.push(bad(&trf(
+                    lang,
+                    "notice.runs",
+                    &[("max", &super::montecarlo::MAX_APP_RUNS)],
                 ))),
             },
             "plots" => match PlotKind::parse_list(v) {
                 Ok(p) => s.plots = p,
-                Err(e) => notices.push(format!("plots: {e}; ignored")),
+                Err(e) => notices.push(trf(lang, "notice.plots", &[("error", &e)])),
             },
             "controls" => match v.as_str() {
                 "1" | "true" => s.controls = Some(true),
                 "0" | "false" => s.controls = Some(false),
-                _ => notices.push(bad("allowed: 0, 1")),
+                _ => notices.push(bad(&allowed("0, 1"))),
             },
             "embed" | "models" | "glide" | "theory" => match v.as_str() {
                 "1" | "true" => set_flag(&mut s, k, true),
                 "0" | "false" => set_flag(&mut s, k, false),
-                _ => notices.push(bad("allowed: 0, 1")),
+                _ => notices.push(bad(&allowed("0, 1"))),
             },
             "t" => match v.parse::<f64>() {
                 Ok(t) if t.is_finite() && t >= 0.0 => time = Some(t),
-                _ => notices.push(bad("allowed: a time in seconds ≥ 0")),
+                _ => notices.push(bad(tr(lang, "notice.time"))),
             },
             key => match Input::by_key(key) {
-                Some(i) if !i.applies(&s.scenario) => notices.push(format!(
-                    "{key}: the scenario has no {}; ignored",
+                Some(i) if !i.applies(&s.scenario) => notices.push(trf(
+                    lang,
                     if i == Input::EngineThrust {
-                        "descent engine"
+                        "notice.no_engine"
                     } else {
-                        "parachute"
-                    }
+                        "notice.no_parachute"
+                    },
+                    &[("key", &key)],
                 )),
                 Some(i) => match v
                     .parse::<f64>()
-                    .map_err(|_| format!("{key}={v:?}: not a number"))
-                    .and_then(|x| i.spec().check(x))
-                {
+                    .map_err(|_| bad(tr(lang, "notice.not_a_number")))
+                    .and_then(|x| {
+                        i.spec()
+                            .check_in(x, lang)
+                            .map_err(|e| trf(lang, "notice.refused", &[("error", &e)]))
+                    }) {
                     Ok(x) => s.set_input(i, x),
-                    Err(e) => notices.push(format!("{e}; ignored")),
+                    Err(e) => notices.push(e),
                 },
-                None => notices.push(format!(
-                    "{key}: unknown parameter (allowed: {}, {}); ignored",
-                    OTHER_KEYS.join(", "),
-                    INPUTS.map(|i| i.key).join(", ")
+                None => notices.push(trf(
+                    lang,
+                    "notice.unknown_key",
+                    &[
+                        ("key", &key),
+                        (
+                            "list",
+                            &format!(
+                                "{}, {}",
+                                OTHER_KEYS.join(", "),
+                                INPUTS.map(|i| i.key).join(", ")
+                            ),
+                        ),
+                    ],
                 )),
             },
         }
     }
     s.resimulate(false);
     if let Some(e) = &s.error {
-        notices.push(format!("these parameters make an invalid scenario: {e}"));
+        notices.push(trf(lang, "notice.invalid", &[("error", e)]));
     }
     if let Some(n) = monte_carlo {
         // Started here, flown a slice per frame by the app.

@@ -189,6 +189,7 @@ fn footprint_png(
         &faint,
         View::All,
         Theme::new(ThemeKind::Light),
+        crate::i18n::Lang::En,
     );
     let gpu = Gpu::headless().map_err(|e| CliError(format!("footprint.png: {e}")))?;
     let mut r = OffscreenRenderer::new(&gpu, 1600, 900, 4)

@@ -6,24 +6,27 @@ use egui::Color32;
 
 use super::plots::{Curve, CurveStyle, PlotKind, PlotMarker, Series};
 use super::theme::Theme;
+use crate::i18n::{Lang, model_in, name_in, planet_in, tr, trf};
 use crate::sim::trajectory::{EventKind, Sample, Trajectory};
 use crate::sim::units::{m_to_km, rad_to_deg};
 
 /// The ascent's events drawn on the time plots.
-pub(crate) fn ascent_event_lines(traj: &Trajectory) -> Vec<(f64, String)> {
+pub(crate) fn ascent_event_lines(traj: &Trajectory, lang: Lang) -> Vec<(f64, String)> {
     let Some(a) = traj.launch_vehicle() else {
         return Vec::new();
     };
     traj.events
         .iter()
         .filter_map(|e| {
-            let stage = e
-                .index
-                .and_then(|i| a.stages.get(i))
-                .map(|s| s.name.as_str());
+            let stage = e.index.and_then(|i| a.stages.get(i)).map_or_else(
+                || tr(lang, "figure.event.stage").into(),
+                |s| name_in(lang, &s.name),
+            );
             let label = match e.kind {
-                EventKind::StageBurnout => format!("{} out", stage.unwrap_or("stage")),
-                EventKind::OrbitInsertion => "insertion".into(),
+                EventKind::StageBurnout => {
+                    trf(lang, "figure.event.stage_out", &[("stage", &stage)])
+                }
+                EventKind::OrbitInsertion => tr(lang, "figure.event.insertion").into(),
                 _ => return None,
             };
             Some((e.t_s, label))
@@ -37,6 +40,7 @@ pub(crate) fn ascent_markers(
     traj: &Trajectory,
     theme: &Theme,
     point: &dyn Fn(PlotKind, &Sample) -> Option<[f64; 2]>,
+    lang: Lang,
 ) -> Vec<PlotMarker> {
     if kind != PlotKind::AltitudeDownrange {
         return Vec::new();
@@ -45,7 +49,7 @@ pub(crate) fn ascent_markers(
         .iter()
         .filter_map(|b| {
             Some(PlotMarker {
-                label: b.name.clone(),
+                label: name_in(lang, &b.name),
                 at: point(kind, &b.sample)?,
                 color: theme.deceleration,
             })
@@ -53,16 +57,24 @@ pub(crate) fn ascent_markers(
         .collect()
 }
 
-/// What the run reached: the orbit (perigee × apogee, inclination) or the highest point.
-pub fn ascent_outcome(traj: &Trajectory) -> String {
+/// What the run reached, in `lang`: the orbit (perigee × apogee, inclination) or the highest
+/// point.
+pub fn ascent_outcome(traj: &Trajectory, lang: Lang) -> String {
     match traj.final_orbit() {
-        Some(o) if o.is_orbit(&traj.world) => format!(
-            "orbit {:.0} × {:.0} km, i {:.2}°",
-            m_to_km(o.perigee_alt_m),
-            m_to_km(o.apogee_alt_m),
-            rad_to_deg(o.inclination_rad)
+        Some(o) if o.is_orbit(&traj.world) => trf(
+            lang,
+            "figure.ascent.orbit",
+            &[
+                ("perigee", &format!("{:.0}", m_to_km(o.perigee_alt_m))),
+                ("apogee", &format!("{:.0}", m_to_km(o.apogee_alt_m))),
+                ("i", &format!("{:.2}", rad_to_deg(o.inclination_rad))),
+            ],
         ),
-        _ => format!("apogee {:.1} km", m_to_km(traj.max_altitude_m())),
+        _ => trf(
+            lang,
+            "figure.ascent.apogee",
+            &[("km", &format!("{:.1}", m_to_km(traj.max_altitude_m())))],
+        ),
     }
 }
 
@@ -72,33 +84,44 @@ pub(crate) fn ascent_note(
     kind: PlotKind,
     traj: &Trajectory,
     budget: Option<&crate::sim::ascent::DeltaVBudget>,
+    lang: Lang,
 ) -> Option<String> {
     let a = traj.launch_vehicle()?;
+    let f = |v: f64, d: usize| format!("{v:.d$}");
     match kind {
-        PlotKind::AltitudeDownrange => Some(ascent_outcome(traj)),
+        PlotKind::AltitudeDownrange => Some(ascent_outcome(traj, lang)),
         PlotKind::Mass => {
             let m0 = a.liftoff_mass_kg();
-            Some(format!(
-                "lift-off {:.1} t · payload {:.2} t ({:.2} % of lift-off)",
-                m0 / 1e3,
-                a.payload_kg / 1e3,
-                100.0 * a.payload_kg / m0
+            Some(trf(
+                lang,
+                "figure.ascent.mass",
+                &[
+                    ("m0", &f(m0 / 1e3, 1)),
+                    ("payload", &f(a.payload_kg / 1e3, 2)),
+                    ("fraction", &f(100.0 * a.payload_kg / m0, 2)),
+                ],
             ))
         }
         PlotKind::DeltaVBudget => budget.map(|b| {
-            format!(
-                "inertial speed {:.2} to {:.2} km/s · steering {:.2}, {:.2} of it off the airspeed",
-                m_to_km(b.start_speed_m_s),
-                m_to_km(b.start_speed_m_s + b.achieved_m_s),
-                m_to_km(b.steering_loss_m_s),
-                m_to_km(b.steering_off_airspeed_m_s)
+            trf(
+                lang,
+                "figure.ascent.budget",
+                &[
+                    ("from", &f(m_to_km(b.start_speed_m_s), 2)),
+                    ("to", &f(m_to_km(b.start_speed_m_s + b.achieved_m_s), 2)),
+                    ("steering", &f(m_to_km(b.steering_loss_m_s), 2)),
+                    ("off", &f(m_to_km(b.steering_off_airspeed_m_s), 2)),
+                ],
             )
         }),
         PlotKind::Speed => traj.burnouts().last().map(|b| {
-            format!(
-                "last burnout {:.3} km/s inertial at {:.0} s",
-                m_to_km(b.inertial_speed_m_s),
-                b.sample.t_s
+            trf(
+                lang,
+                "figure.ascent.last_burnout",
+                &[
+                    ("v", &f(m_to_km(b.inertial_speed_m_s), 3)),
+                    ("t", &f(b.sample.t_s, 0)),
+                ],
             )
         }),
         _ => None,
@@ -107,31 +130,40 @@ pub(crate) fn ascent_note(
 
 /// The extra series of an ascent plot, drawn for the current run: the inertial speed beside
 /// the planet-relative one, the flight-path angle beside the thrust pitch.
-pub(crate) fn ascent_series(kind: PlotKind, current: &Curve, color: Color32) -> Option<Curve> {
+pub(crate) fn ascent_series(
+    kind: PlotKind,
+    current: &Curve,
+    color: Color32,
+    lang: Lang,
+) -> Option<Curve> {
     let (label, series) = match kind {
-        PlotKind::Speed => ("inertial", Series::InertialSpeed),
-        PlotKind::Pitch => ("flight-path angle", Series::FlightPath),
+        PlotKind::Speed => ("figure.ascent.inertial", Series::InertialSpeed),
+        PlotKind::Pitch => ("figure.ascent.flight_path", Series::FlightPath),
         _ => return None,
     };
     let mut c = current.clone();
-    c.label = label.into();
+    c.label = tr(lang, label).into();
     c.series = series;
     c.style = CurveStyle::Dashed;
     c.color = Some(color);
     Some(c)
 }
 
-/// The figure's summary line of an ascent.
-pub(crate) fn ascent_summary(traj: &Trajectory) -> String {
+/// The figure's summary line of an ascent, in `lang`.
+pub(crate) fn ascent_summary(traj: &Trajectory, lang: Lang) -> String {
     let s = &traj.summary;
-    format!(
-        "{} · {} · max-Q {:.1} kPa at {:.1} km · peak {:.1} g · {} · {}",
-        traj.world.planet.name,
-        traj.world.model.id(),
-        s.peak_dynamic_pressure.value / 1e3,
-        m_to_km(s.peak_dynamic_pressure.alt_m),
-        s.peak_deceleration.value,
-        ascent_outcome(traj),
-        traj.stop_reason.describe()
+    let f = |v: f64| format!("{v:.1}");
+    trf(
+        lang,
+        "figure.ascent.summary",
+        &[
+            ("planet", &planet_in(lang, &traj.world.planet)),
+            ("model", &model_in(lang, traj.world.model.id())),
+            ("q", &f(s.peak_dynamic_pressure.value / 1e3)),
+            ("q_alt", &f(m_to_km(s.peak_dynamic_pressure.alt_m))),
+            ("g", &f(s.peak_deceleration.value)),
+            ("outcome", &ascent_outcome(traj, lang)),
+            ("ending", &traj.stop_reason.describe_in(lang)),
+        ],
     )
 }

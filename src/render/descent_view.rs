@@ -3,6 +3,7 @@
 
 use super::plots::{PlotKind, PlotMarker};
 use super::theme::Theme;
+use crate::i18n::{Lang, name_in, tr, trf};
 use crate::sim::descent::DescentReport;
 use crate::sim::trajectory::{EventKind, Sample, Trajectory};
 use crate::sim::units::m_to_km;
@@ -21,19 +22,20 @@ pub fn duration(t_s: f64) -> String {
 
 /// The descent events drawn on the time plots: deploys, jettisons, releases, ignition, gate,
 /// burnout (full inflation and touchdown are left to the curves).
-pub(crate) fn descent_event_lines(traj: &Trajectory) -> Vec<(f64, String)> {
+pub(crate) fn descent_event_lines(traj: &Trajectory, lang: Lang) -> Vec<(f64, String)> {
     traj.events
         .iter()
         .filter_map(|e| {
-            let name = traj.event_item(e).unwrap_or("");
+            let name = name_in(lang, traj.event_item(e).unwrap_or(""));
+            let word = |key: &str| tr(lang, key).to_string();
             let label = match e.kind {
-                EventKind::ParachuteDeploy => name.to_string(),
-                EventKind::Jettison => "jettison".into(),
-                EventKind::ParachuteRelease => format!("{name} cut"),
-                EventKind::EngineIgnition => "ignition".into(),
-                EventKind::EngineBurnout => "burnout".into(),
-                EventKind::EngineCutoff => "cutoff".into(),
-                EventKind::Gate => "gate".into(),
+                EventKind::ParachuteDeploy => name,
+                EventKind::Jettison => word("figure.event.jettison"),
+                EventKind::ParachuteRelease => trf(lang, "figure.event.cut", &[("name", &name)]),
+                EventKind::EngineIgnition => word("figure.event.ignition"),
+                EventKind::EngineBurnout => word("figure.event.burnout"),
+                EventKind::EngineCutoff => word("figure.event.cutoff"),
+                EventKind::Gate => word("figure.event.gate"),
                 _ => return None,
             };
             Some((e.t_s, label))
@@ -49,6 +51,7 @@ pub(crate) fn descent_markers(
     r: &DescentReport,
     theme: &Theme,
     point: &dyn Fn(PlotKind, &Sample) -> Option<[f64; 2]>,
+    lang: Lang,
 ) -> Vec<PlotMarker> {
     let mut out = Vec::new();
     let at = |t: f64| traj.sample_at(t).and_then(|x| point(kind, &x));
@@ -57,7 +60,14 @@ pub(crate) fn descent_markers(
         && let Some(p) = at(g.t_s)
     {
         out.push(PlotMarker {
-            label: format!("gate {:.0} m, {:.1} m/s", g.alt_m, g.vertical_speed_m_s),
+            label: trf(
+                lang,
+                "figure.descent.gate",
+                &[
+                    ("alt", &format!("{:.0}", g.alt_m)),
+                    ("v", &format!("{:.1}", g.vertical_speed_m_s)),
+                ],
+            ),
             at: p,
             color: theme.deceleration,
         });
@@ -68,7 +78,11 @@ pub(crate) fn descent_markers(
         && let Some(p) = at(td.t_s)
     {
         out.push(PlotMarker {
-            label: format!("touchdown {:.1} m/s", td.speed_m_s),
+            label: trf(
+                lang,
+                "figure.descent.touchdown",
+                &[("v", &format!("{:.1}", td.speed_m_s))],
+            ),
             at: p,
             color: theme.stop,
         });
@@ -77,21 +91,41 @@ pub(crate) fn descent_markers(
 }
 
 /// The line under a descent plot's title.
-pub(crate) fn descent_note(kind: PlotKind, traj: &Trajectory, r: &DescentReport) -> Option<String> {
+pub(crate) fn descent_note(
+    kind: PlotKind,
+    traj: &Trajectory,
+    r: &DescentReport,
+    lang: Lang,
+) -> Option<String> {
     let e = r.engine.as_ref();
+    let f = |v: f64, d: usize| format!("{v:.d$}");
     match kind {
         PlotKind::Throttle => {
             let full = traj.world.descent.engine.as_ref()?.max_thrust_n / 1e3;
             let e = e?;
-            Some(format!(
-                "full thrust {full:.1} kN · {} guidance · burn {:.0} s",
-                e.guidance, e.burn_time_s
+            Some(trf(
+                lang,
+                "figure.descent.engine",
+                &[
+                    ("thrust", &f(full, 1)),
+                    (
+                        "guidance",
+                        &crate::i18n::lookup(lang, &format!("figure.guidance.{}", e.guidance))
+                            .unwrap_or(e.guidance),
+                    ),
+                    ("t", &f(e.burn_time_s, 0)),
+                ],
             ))
         }
         PlotKind::Propellant => e.map(|e| {
-            format!(
-                "used {:.0} kg for Δv {:.0} m/s · {:.0} kg left",
-                e.propellant_used_kg, e.delta_v_m_s, e.propellant_left_kg
+            trf(
+                lang,
+                "figure.descent.propellant",
+                &[
+                    ("used", &f(e.propellant_used_kg, 0)),
+                    ("dv", &f(e.delta_v_m_s, 0)),
+                    ("left", &f(e.propellant_left_kg, 0)),
+                ],
             )
         }),
         PlotKind::Altitude => {
@@ -100,18 +134,24 @@ pub(crate) fn descent_note(kind: PlotKind, traj: &Trajectory, r: &DescentReport)
                 .iter()
                 .filter_map(|c| {
                     c.deploy
-                        .map(|d| format!("{} {:.1} km", c.name, m_to_km(d.alt_m)))
+                        .map(|d| format!("{} {:.1} km", name_in(lang, &c.name), m_to_km(d.alt_m)))
                 })
                 .collect();
-            (!opens.is_empty()).then(|| format!("opens: {}", opens.join(" · ")))
+            let list = opens.join(" · ");
+            (!opens.is_empty()).then(|| trf(lang, "figure.descent.opens", &[("list", &list)]))
         }
         PlotKind::Deceleration if !r.parachutes.is_empty() => {
             let loads: Vec<String> = r
                 .parachutes
                 .iter()
-                .filter_map(|c| c.opening_load_g.map(|g| format!("{} {g:.1} g", c.name)))
+                .filter_map(|c| {
+                    c.opening_load_g
+                        .map(|g| format!("{} {g:.1} g", name_in(lang, &c.name)))
+                })
                 .collect();
-            (!loads.is_empty()).then(|| format!("opening loads: {}", loads.join(" · ")))
+            let list = loads.join(" · ");
+            (!loads.is_empty())
+                .then(|| trf(lang, "figure.descent.opening_loads", &[("list", &list)]))
         }
         _ => None,
     }

@@ -1,7 +1,7 @@
 //! The figure: an egui layout of the globe (a wgpu paint callback) and the four plots, the same
 //! picture in a window, a browser canvas or an offscreen PNG.
 
-use crate::i18n::{Lang, tr, trf};
+use crate::i18n::{Lang, model_in, name_in, planet_in, tr, trf};
 use std::sync::Arc;
 
 use egui::{Color32, Pos2, Rect, Vec2};
@@ -72,11 +72,15 @@ pub struct Figure {
     /// The globe's caption, when the view needs another than the planet, exaggeration and grid
     /// (a landing area seen from close by).
     pub globe_caption: Option<String>,
+    /// The language of the figure's words.
+    pub lang: Lang,
 }
 
 impl Figure {
-    /// Writes the plots' titles and axes in `lang` (built in English).
-    pub fn set_lang(&mut self, lang: crate::i18n::Lang) {
+    /// Writes the plots' titles and axes and the globe's captions in `lang` (the labels built
+    /// with the figure keep the language it was built in: build it in `lang` for all of them).
+    pub fn set_lang(&mut self, lang: Lang) {
+        self.lang = lang;
         for p in &mut self.plots {
             p.lang = lang;
         }
@@ -111,11 +115,18 @@ impl Figure {
         options: &FigureOptions,
     ) -> Self {
         let lang = options.lang;
-        let mut scene = GlobeScene::with_exaggeration(traj, time_s, options.exaggeration);
-        scene.colour_by(traj, options.colour_by);
+        let mut scene = GlobeScene::with_exaggeration(traj, time_s, options.exaggeration, lang);
+        scene.colour_by(traj, options.colour_by, lang);
         let camera = options.camera.camera(&scene.path, scene.vehicle);
         let current = Curve::of(
-            format!("{} ({})", traj.name, traj.world.model.id()),
+            trf(
+                lang,
+                "figure.run_label",
+                &[
+                    ("name", &name_in(lang, &traj.name)),
+                    ("model", &model_in(lang, traj.world.model.id())),
+                ],
+            ),
             traj,
             CurveStyle::Solid,
             CURVE_POINTS,
@@ -124,7 +135,7 @@ impl Figure {
             .theory
             .as_ref()
             .filter(|r| r.closed_form.is_some())
-            .map(|r| theory_curve(r, &current, theme.theory));
+            .map(|r| theory_curve(r, &current, theme.theory, lang));
         let mut curves = vec![current.clone()];
         for (label, t) in overlays {
             curves.push(Curve::of(
@@ -154,8 +165,8 @@ impl Figure {
         let log_time = options
             .log_time
             .unwrap_or_else(|| PlotKind::log_time_for(traj));
-        let mut events = descent_event_lines(traj);
-        events.extend(super::ascent_view::ascent_event_lines(traj));
+        let mut events = descent_event_lines(traj, lang);
+        events.extend(super::ascent_view::ascent_event_lines(traj, lang));
         let budget = traj.delta_v_budget();
         let descent = (!traj.world.descent.is_empty()).then(|| traj.descent_report());
         // The legend goes on the first plot with curves and room for it (an ascent's mass plot,
@@ -195,10 +206,10 @@ impl Figure {
                     })
                     .collect();
                 if let Some(r) = &descent {
-                    markers.extend(descent_markers(kind, traj, r, &theme, &point));
+                    markers.extend(descent_markers(kind, traj, r, &theme, &point, lang));
                 }
                 markers.extend(super::ascent_view::ascent_markers(
-                    kind, traj, &theme, &point,
+                    kind, traj, &theme, &point, lang,
                 ));
                 let mut plot_curves = match kind {
                     PlotKind::Terms => term_curves(&current, &theme, lang),
@@ -209,17 +220,20 @@ impl Figure {
                     && theory_applies(kind)
                 {
                     plot_curves.insert(1, tc.clone());
-                    note = theory_note(rep, kind);
+                    note = theory_note(rep, kind, lang);
                 }
                 if let Some(r) = &descent
-                    && let Some(line) = descent_note(kind, traj, r)
+                    && let Some(line) = descent_note(kind, traj, r, lang)
                 {
                     note = Some(note.map_or(line.clone(), |n| format!("{n} · {line}")));
                 }
-                if let Some(line) = super::ascent_view::ascent_note(kind, traj, budget.as_ref()) {
+                if let Some(line) =
+                    super::ascent_view::ascent_note(kind, traj, budget.as_ref(), lang)
+                {
                     note = Some(note.map_or(line.clone(), |n| format!("{n} · {line}")));
                 }
-                if let Some(extra) = super::ascent_view::ascent_series(kind, &current, theme.theory)
+                if let Some(extra) =
+                    super::ascent_view::ascent_series(kind, &current, theme.theory, lang)
                 {
                     plot_curves.insert(1, extra);
                 }
@@ -279,14 +293,14 @@ impl Figure {
             None => traj.stop_reason.describe_in(lang),
         };
         let summary = if traj.world.ascent.is_some() {
-            super::ascent_view::ascent_summary(traj)
+            super::ascent_view::ascent_summary(traj, lang)
         } else if s.peak_heat_flux.value > 0.0 {
             trf(
                 lang,
                 "figure.summary_entry",
                 &[
-                    ("planet", &traj.world.planet.name),
-                    ("model", &traj.world.model.id()),
+                    ("planet", &planet_in(lang, &traj.world.planet)),
+                    ("model", &model_in(lang, traj.world.model.id())),
                     ("g", &format!("{:.1}", s.peak_deceleration.value)),
                     (
                         "g_alt",
@@ -307,15 +321,15 @@ impl Figure {
                 lang,
                 "figure.summary_airless",
                 &[
-                    ("planet", &traj.world.planet.name),
-                    ("model", &traj.world.model.id()),
+                    ("planet", &planet_in(lang, &traj.world.planet)),
+                    ("model", &model_in(lang, traj.world.model.id())),
                     ("g", &format!("{:.2}", s.peak_deceleration.value)),
                     ("ending", &ending),
                 ],
             )
         };
         Self {
-            title: traj.name.clone(),
+            title: name_in(lang, &traj.name),
             summary,
             scene: Arc::new(scene),
             camera,
@@ -324,7 +338,8 @@ impl Figure {
             theme,
             auto_framed: true,
             camera_preset: options.camera,
-            planet_name: traj.world.planet.name.to_string(),
+            planet_name: planet_in(lang, &traj.world.planet).to_string(),
+            lang,
             globe_caption: None,
         }
     }

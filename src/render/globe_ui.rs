@@ -11,6 +11,7 @@ use super::figure::Figure;
 use super::globe::GlobeCallback;
 use super::scene::MarkerKind;
 use super::theme::Theme;
+use crate::i18n::{tr, trf};
 
 /// The inset is drawn when the eye is closer to the ground than this (planet radii): the
 /// whole planet no longer fits the view.
@@ -125,18 +126,8 @@ impl Figure {
         }
         self.inset_ui(ui, rect, &camera);
         // Captions: planet, exaggeration, legend of the lines.
-        let caption = self.globe_caption.clone().unwrap_or_else(|| {
-            let limb = self.scene.atmosphere.map_or(String::new(), |(_, h_km)| {
-                format!(
-                    " · blue limb: one scale height, {h_km:.1} km ×{}",
-                    self.scene.altitude_exaggeration
-                )
-            });
-            format!(
-                "{} · trajectory altitude ×{}{limb} · ground track on the surface · grid every 30°",
-                self.planet_name, self.scene.altitude_exaggeration
-            )
-        });
+        let lang = self.lang;
+        let caption = self.caption();
         // Wrapped to the view: a narrow one gets two lines rather than a clipped one.
         let galley = painter.layout(caption, font, theme.text, (rect.width() - 22.0).max(80.0));
         let r = Rect::from_min_size(
@@ -154,7 +145,7 @@ impl Figure {
             painter.text(
                 rect.center_bottom() - Vec2::new(0.0, 40.0),
                 egui::Align2::CENTER_BOTTOM,
-                "loading the surface map...",
+                tr(lang, "figure.globe.loading_map"),
                 FontId::proportional(12.0),
                 theme.text,
             );
@@ -163,8 +154,8 @@ impl Figure {
         if let (super::imagery::Imagery::Ready(_), Some(credit)) =
             (map, super::imagery::credit(&self.scene.planet_id))
         {
-            let galley =
-                painter.layout_no_wrap(credit.to_string(), FontId::proportional(11.0), theme.text);
+            let credit = trf(lang, "figure.globe.map_credit", &[("source", &credit)]);
+            let galley = painter.layout_no_wrap(credit, FontId::proportional(11.0), theme.text);
             let mut c = Rect::from_min_size(
                 rect.right_bottom() - Vec2::new(8.0 + galley.size().x, 8.0 + galley.size().y),
                 galley.size(),
@@ -176,6 +167,26 @@ impl Figure {
             painter.rect_filled(c.expand(3.0), 3.0, theme.label_bg);
             painter.galley(c.min, galley, theme.text);
         }
+    }
+
+    /// The globe's caption: the planet, the altitude exaggeration, the limb and the lines (or
+    /// the view's own, [`Figure::globe_caption`]), in the figure's language.
+    pub fn caption(&self) -> String {
+        let (lang, k) = (self.lang, self.scene.altitude_exaggeration);
+        self.globe_caption.clone().unwrap_or_else(|| {
+            let limb = self.scene.atmosphere.map_or(String::new(), |(_, h_km)| {
+                trf(
+                    lang,
+                    "figure.globe.limb",
+                    &[("h", &format!("{h_km:.1}")), ("k", &k)],
+                )
+            });
+            trf(
+                lang,
+                "figure.globe.caption",
+                &[("planet", &self.planet_name), ("k", &k), ("limb", &limb)],
+            )
+        })
     }
 
     /// The colour bar of the quantity that colours the trajectory, down the left side of
@@ -286,7 +297,7 @@ impl Figure {
         painter.text(
             inset.center_bottom() + Vec2::new(0.0, 1.0),
             egui::Align2::CENTER_TOP,
-            "you are here",
+            tr(self.lang, "figure.globe.you_are_here"),
             FontId::proportional(10.0),
             self.theme.text,
         );

@@ -64,15 +64,16 @@ pub fn file_name(planet_id: &str) -> Option<&'static str> {
     })
 }
 
-/// The credit line of a planet's map (its mission, instrument and owners).
+/// The source of a planet's map (its mission, instrument and owners); the globe writes it
+/// after `[figure.globe] map_credit`.
 pub fn credit(planet_id: &str) -> Option<&'static str> {
     Some(match planet_id {
-        "earth" => "map: NASA Blue Marble Next Generation (Terra MODIS)",
-        "moon" => "map: LRO WAC mosaic (NASA/GSFC/ASU, USGS)",
-        "mars" => "map: Viking colour mosaic (NASA/JPL/USGS)",
-        "venus" => "map: Magellan radar, synthetic colour (NASA/JPL/USGS)",
-        "titan" => "map: Cassini ISS at 938 nm (NASA/JPL-Caltech/SSI)",
-        "jupiter" => "map: Cassini ISS (NASA/JPL-Caltech/SSI), bands as of 2000",
+        "earth" => "NASA Blue Marble Next Generation (Terra MODIS)",
+        "moon" => "LRO WAC mosaic (NASA/GSFC/ASU, USGS)",
+        "mars" => "Viking colour mosaic (NASA/JPL/USGS)",
+        "venus" => "Magellan radar, synthetic colour (NASA/JPL/USGS)",
+        "titan" => "Cassini ISS at 938 nm (NASA/JPL-Caltech/SSI)",
+        "jupiter" => "Cassini ISS (NASA/JPL-Caltech/SSI), bands as of 2000",
         _ => return None,
     })
 }

@@ -12,6 +12,7 @@ use super::camera::OrbitCamera;
 use super::figure::Figure;
 use super::plots::{PlotKind, PlotSpec};
 use super::theme::Theme;
+use crate::i18n::{Lang, name_in, planet_in, tr, trf};
 use crate::sim::Trajectory;
 use crate::sim::dispersion::{
     FOOTPRINT_SIGMA, MonteCarlo, OUTCOMES, Parameter, RunResult, statistics,
@@ -64,7 +65,9 @@ pub fn histogram(values: &[f64]) -> Vec<(f64, f64, usize)> {
 }
 
 /// Draws a Monte Carlo plot.
-pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme) {
+/// Draws a Monte Carlo plot, its legend in `lang`.
+pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme, lang: Lang) {
+    let (runs, nominal) = (tr(lang, "figure.mc.runs"), tr(lang, "figure.mc.nominal"));
     match kind {
         PlotKind::McPeakG | PlotKind::McHeatLoad => {
             let bars: Vec<Bar> = histogram(&d.values)
@@ -75,9 +78,9 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
                         .fill(theme.curves[0].gamma_multiply(0.8))
                 })
                 .collect();
-            p.bar_chart(BarChart::new("runs", bars).allow_hover(false));
+            p.bar_chart(BarChart::new(runs, bars).allow_hover(false));
             p.vline(
-                VLine::new("nominal", d.nominal[0])
+                VLine::new(nominal, d.nominal[0])
                     .color(theme.stop)
                     .width(2.0),
             );
@@ -99,7 +102,7 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
         }
         PlotKind::McScatter | PlotKind::McFootprint => {
             p.points(
-                Points::new("runs", PlotPoints::from(d.points.clone()))
+                Points::new(runs, PlotPoints::from(d.points.clone()))
                     .radius(1.8)
                     .filled(true)
                     .color(theme.curves[0].gamma_multiply(0.7)),
@@ -107,7 +110,11 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
             if !d.ellipse.is_empty() {
                 p.line(
                     Line::new(
-                        format!("{FOOTPRINT_SIGMA:.0}σ ellipse"),
+                        trf(
+                            lang,
+                            "figure.mc.ellipse",
+                            &[("sigma", &format!("{FOOTPRINT_SIGMA:.0}"))],
+                        ),
                         PlotPoints::from(d.ellipse.clone()),
                     )
                     .color(theme.heating)
@@ -115,7 +122,7 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
                 );
             }
             p.points(
-                Points::new("nominal", PlotPoints::from(vec![d.nominal]))
+                Points::new(nominal, PlotPoints::from(vec![d.nominal]))
                     .shape(MarkerShape::Diamond)
                     .radius(6.0)
                     .filled(true)
@@ -161,8 +168,13 @@ impl Figure {
         faint: &[Trajectory],
         view: View,
         theme: Theme,
+        lang: Lang,
     ) -> Figure {
-        let mut fig = Figure::new(nominal, &[], None, view, theme);
+        let options = super::figure::FigureOptions {
+            lang,
+            ..Default::default()
+        };
+        let mut fig = Figure::with_options(nominal, &[], None, view, theme, &options);
         let radius_km = nominal.world.planet.radius_m / 1e3;
         let idx = |name: &str| OUTCOMES.iter().position(|n| *n == name).unwrap_or(0);
         let (ilat, ilon) = (idx("final_latitude_deg"), idx("final_longitude_deg"));
@@ -193,9 +205,14 @@ impl Figure {
                 * fig.camera.distance as f64
                 * (0.5 * fig.camera.fov_y_rad as f64).tan()
                 * radius_km;
-            fig.globe_caption = Some(format!(
-                "{} · landing area, ~{across_km:.0} km tall at its centre · end points (+), {FOOTPRINT_SIGMA}σ ellipse",
-                nominal.world.planet.name
+            fig.globe_caption = Some(trf(
+                lang,
+                "figure.globe.landing_area",
+                &[
+                    ("planet", &planet_in(lang, &nominal.world.planet)),
+                    ("km", &format!("{across_km:.0}")),
+                    ("sigma", &FOOTPRINT_SIGMA),
+                ],
             ));
         }
         let centre = fp.map_or((mc.nominal.values[ilat], mc.nominal.values[ilon]), |f| {
@@ -225,7 +242,7 @@ impl Figure {
         });
         let spec =
             |kind: PlotKind, data: McPlotData, note: Option<String>, legend: bool| PlotSpec {
-                lang: crate::i18n::Lang::En,
+                lang,
                 kind,
                 curves: Vec::new(),
                 markers: Vec::new(),
@@ -242,9 +259,17 @@ impl Figure {
         let stat_note = |v: &[f64], unit: &str| {
             statistics(v).map(|s| {
                 let d = decimals(s.std);
-                format!(
-                    "mean {:.d$} ± {:.d$} {unit} (σ) · p01 {:.d$} · p99 {:.d$}",
-                    s.mean, s.std, s.p01, s.p99
+                let f = |v: f64| format!("{v:.d$}");
+                trf(
+                    lang,
+                    "figure.mc.stats",
+                    &[
+                        ("mean", &f(s.mean)),
+                        ("sd", &f(s.std)),
+                        ("unit", &unit),
+                        ("p01", &f(s.p01)),
+                        ("p99", &f(s.p99)),
+                    ],
                 )
             })
         };
@@ -260,9 +285,14 @@ impl Figure {
                     ..Default::default()
                 },
                 fp.map(|f| {
-                    format!(
-                        "3σ: {:.2} × {:.2} km, major axis {:.0}° from North",
-                        f.semi_major_km, f.semi_minor_km, f.orientation_deg
+                    trf(
+                        lang,
+                        "figure.mc.footprint_note",
+                        &[
+                            ("a", &format!("{:.2}", f.semi_major_km)),
+                            ("b", &format!("{:.2}", f.semi_minor_km)),
+                            ("angle", &format!("{:.0}", f.orientation_deg)),
+                        ],
                     )
                 }),
                 true,
@@ -294,28 +324,59 @@ impl Figure {
                     nominal: [0.0, mc.nominal.values[0]],
                     ..Default::default()
                 },
-                strongest.map(|(p, r)| format!("against d {} (correlation r = {r:.2})", p.key())),
+                strongest.map(|(p, r)| {
+                    trf(
+                        lang,
+                        "figure.mc.against",
+                        &[("key", &p.key()), ("r", &format!("{r:.2}"))],
+                    )
+                }),
                 false,
             ),
         ];
         let sg = statistics(&g);
-        fig.title = format!("{} — Monte Carlo, {} runs", nominal.name, results.len());
-        fig.summary = format!(
-            "seed {} · peak g {} · {}",
-            mc.dispersions.seed,
-            sg.map_or("-".into(), |s| format!(
-                "{:.2} ± {:.2} (p99 {:.2})",
-                s.mean, s.std, s.p99
-            )),
-            fp.map_or("no footprint".into(), |f| format!(
-                "footprint 3σ {:.1} × {:.1} km at {}",
-                f.semi_major_km,
-                f.semi_minor_km,
-                super::scene::coordinates(
+        fig.title = trf(
+            lang,
+            "figure.mc.title",
+            &[
+                ("name", &name_in(lang, &nominal.name)),
+                ("n", &results.len()),
+            ],
+        );
+        let peak_g = sg.map_or("-".into(), |s| {
+            let f = |v: f64| format!("{v:.2}");
+            trf(
+                lang,
+                "figure.mc.peak_g",
+                &[("mean", &f(s.mean)), ("sd", &f(s.std)), ("p99", &f(s.p99))],
+            )
+        });
+        let footprint = fp.map_or_else(
+            || tr(lang, "figure.mc.no_footprint").to_string(),
+            |f| {
+                let place = super::scene::coordinates(
                     f.center_latitude_deg.to_radians(),
-                    f.center_longitude_deg.to_radians()
+                    f.center_longitude_deg.to_radians(),
+                );
+                trf(
+                    lang,
+                    "figure.mc.footprint",
+                    &[
+                        ("a", &format!("{:.1}", f.semi_major_km)),
+                        ("b", &format!("{:.1}", f.semi_minor_km)),
+                        ("place", &place),
+                    ],
                 )
-            ))
+            },
+        );
+        fig.summary = trf(
+            lang,
+            "figure.mc.summary",
+            &[
+                ("seed", &mc.dispersions.seed),
+                ("g", &peak_g),
+                ("footprint", &footprint),
+            ],
         );
         fig
     }

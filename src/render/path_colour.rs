@@ -4,6 +4,7 @@
 
 use egui::Color32;
 
+use crate::i18n::{Lang, tr};
 use crate::sim::trajectory::{Sample, Trajectory};
 use crate::sim::units::{m_to_km, w_m2_to_w_cm2};
 
@@ -44,14 +45,11 @@ impl PathQuantity {
         }
     }
 
-    /// The name and unit on the colour bar.
-    pub fn label(self) -> &'static str {
+    /// The name and unit on the colour bar, in `lang` (`[figure.colour]`; empty for none).
+    pub fn label_in(self, lang: Lang) -> &'static str {
         match self {
             Self::Plain => "",
-            Self::Speed => "speed (km/s)",
-            Self::Deceleration => "deceleration (g)",
-            Self::HeatFlux => "total heat flux (W/cm²)",
-            Self::Altitude => "altitude (km)",
+            q => tr(lang, &format!("figure.colour.{}", q.id())),
         }
     }
 

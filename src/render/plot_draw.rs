@@ -117,8 +117,11 @@ pub fn show_plot(
             y_axis = y_axis.formatter(|m, _| log_tick(m.value, ""));
         }
         let x_spacing = (x_label_w + 12.0).max(22.0);
+        // Room for a row of tick labels and the axis name under it, so that a short plot (the
+        // app's 180 px ones) does not write the name over the ticks.
         let mut x_axis = AxisHints::new_x()
             .label(xl)
+            .min_thickness(2.0 * body_h + 6.0)
             .label_spacing(x_spacing..=x_spacing + 10.0)
             .formatter(plot_layout::linear_tick);
         if spec.kind == PlotKind::DeltaVBudget {
@@ -211,12 +214,12 @@ pub fn show_plot(
             .show(ui, |p| {
                 if spec.kind == PlotKind::DeltaVBudget {
                     if let Some(b) = &spec.budget {
-                        super::waterfall::draw_waterfall(p, b, theme);
+                        super::waterfall::draw_waterfall(p, b, theme, spec.lang);
                     }
                     return;
                 }
                 if let Some(d) = &spec.mc {
-                    super::montecarlo_view::draw_mc(p, spec.kind, d, theme);
+                    super::montecarlo_view::draw_mc(p, spec.kind, d, theme, spec.lang);
                     return;
                 }
                 draw_bands(p, spec, theme, y_range);
@@ -225,19 +228,28 @@ pub fn show_plot(
                     let color = c
                         .color
                         .unwrap_or(theme.curves[i.min(theme.curves.len() - 1)]);
-                    let pts = curve_points[i].clone();
+                    let pts = &curve_points[i];
                     let style = match c.style {
                         CurveStyle::Solid => LineStyle::Solid,
                         CurveStyle::Dashed => LineStyle::Dashed { length: 8.0 },
                         CurveStyle::Dotted => LineStyle::Dotted { spacing: 5.0 },
                     };
                     let width = if i == 0 { 2.5 } else { 1.8 };
-                    p.line(
-                        Line::new(c.label.clone(), PlotPoints::from(pts))
-                            .color(color)
-                            .style(style)
-                            .width(width),
-                    );
+                    // One line per drawable stretch; the first carries the legend's name.
+                    let stretches = pts.split(|q| q[0].is_nan()).filter(|s| !s.is_empty());
+                    for (k, stretch) in stretches.enumerate() {
+                        let name = if k == 0 {
+                            c.label.clone()
+                        } else {
+                            String::new()
+                        };
+                        p.line(
+                            Line::new(name, PlotPoints::from(stretch.to_vec()))
+                                .color(color)
+                                .style(style)
+                                .width(width),
+                        );
+                    }
                 }
                 // Labels of markers in the right part of the data extend to the left, so that
                 // they stay inside the plot.

@@ -76,14 +76,35 @@ impl Curve {
     }
 
     /// The plotted points of this curve in a plot of `kind` (edge units; the time axis as
-    /// log₁₀ t when `log_time`); samples whose value cannot be drawn (a zero on a log axis) are
-    /// left out.
+    /// log₁₀ t when `log_time`). Samples whose value cannot be drawn (a zero or a climb on a log
+    /// axis) are left out, and where they were a `[NaN, NaN]` point breaks the line ([`GAP`]):
+    /// the plot draws no segment across what it cannot show.
     pub fn points(&self, kind: PlotKind, log_time: bool) -> Vec<[f64; 2]> {
-        let x = |t: f64| time_x(t, log_time);
+        let mut out: Vec<[f64; 2]> = Vec::with_capacity(self.samples.len());
+        for p in self.drawable(kind, log_time) {
+            match p {
+                Some(q) => out.push(q),
+                None if out.last().is_some_and(|q| !q[0].is_nan()) => out.push(GAP),
+                None => {}
+            }
+        }
+        if out.last().is_some_and(|q| q[0].is_nan()) {
+            out.pop();
+        }
+        out
+    }
+
+    /// Each sample's plotted point, `None` where it cannot be drawn.
+    fn drawable(
+        &self,
+        kind: PlotKind,
+        log_time: bool,
+    ) -> impl Iterator<Item = Option<[f64; 2]>> + '_ {
+        let x = move |t: f64| time_x(t, log_time);
         self.samples
             .iter()
             .zip(self.nondimensional.iter())
-            .filter_map(|(s, nd)| match self.series {
+            .map(move |(s, nd)| match self.series {
                 Series::Term(i) => {
                     let v = s.terms.named()[i].1;
                     (v > 0.0).then(|| [x(s.t_s), v.log10()])
@@ -93,9 +114,11 @@ impl Curve {
                 Series::FlightPath => Some([x(s.t_s), rad_to_deg(s.flight_path_rad)]),
                 Series::Quantity => kind.point_on(s, nd, self.start_speed_m_s, log_time),
             })
-            .collect()
     }
 }
+
+/// The point that breaks a curve's line where it cannot be drawn (see [`Curve::points`]).
+pub const GAP: [f64; 2] = [f64::NAN, f64::NAN];
 
 /// Earliest time drawn on a log time axis (s): the first second is drawn at 1 s.
 pub const LOG_TIME_FLOOR_S: f64 = 1.0;

@@ -7,6 +7,7 @@ use glam::Vec3;
 use super::camera::lat_lon_to_world;
 use super::path_colour::{PathQuantity, range_of, scale_colour};
 use super::theme::rgba;
+use crate::i18n::{Lang, name_in, tr, trf};
 use crate::sim::trajectory::EventKind;
 use crate::sim::trajectory::{Position, Trajectory};
 
@@ -152,15 +153,16 @@ impl GlobeScene {
 
     /// The scene of a trajectory; `time_s` adds the current-time marker.
     pub fn new(traj: &Trajectory, time_s: Option<f64>) -> Self {
-        Self::with_exaggeration(traj, time_s, None)
+        Self::with_exaggeration(traj, time_s, None, Lang::En)
     }
 
     /// [`Self::new`] with the altitude drawn `exaggeration` times (`None`: a round factor that
-    /// lifts the highest point to about an eighth of the radius).
+    /// lifts the highest point to about an eighth of the radius), its labels in `lang`.
     pub fn with_exaggeration(
         traj: &Trajectory,
         time_s: Option<f64>,
         exaggeration: Option<f32>,
+        lang: Lang,
     ) -> Self {
         let planet = &traj.world.planet;
         let radius = planet.radius_m;
@@ -186,41 +188,45 @@ impl GlobeScene {
         };
         let ascent = traj.launch_vehicle().is_some();
         if ascent {
+            let place = coordinates(traj.samples[0].lat_rad, traj.samples[0].lon_rad);
             mark(
-                format!(
-                    "lift-off · {}",
-                    coordinates(traj.samples[0].lat_rad, traj.samples[0].lon_rad)
-                ),
+                trf(lang, "figure.globe.liftoff", &[("place", &place)]),
                 0.0,
                 MarkerKind::Start,
             );
+            let q_kpa = format!("{:.0}", sm.peak_dynamic_pressure.value / 1e3);
             mark(
-                format!("max-Q {:.0} kPa", sm.peak_dynamic_pressure.value / 1e3),
+                trf(lang, "figure.globe.max_q", &[("q", &q_kpa)]),
                 sm.peak_dynamic_pressure.t_s,
                 MarkerKind::PeakDeceleration,
             );
             for b in traj.burnouts() {
-                let label = format!("{} burnout", b.name);
+                let stage = name_in(lang, &b.name);
+                let label = trf(lang, "figure.globe.burnout", &[("stage", &stage)]);
                 mark(label, b.sample.t_s, MarkerKind::Descent);
             }
             mark(
-                super::ascent_view::ascent_outcome(traj),
+                super::ascent_view::ascent_outcome(traj, lang),
                 sm.final_sample.t_s,
                 MarkerKind::Stop,
             );
         } else {
-            mark("start".into(), 0.0, MarkerKind::Start);
+            mark(
+                tr(lang, "figure.globe.start").into(),
+                0.0,
+                MarkerKind::Start,
+            );
         }
         if !ascent && sm.peak_heat_flux.value > 0.0 {
             mark(
-                "peak heat flux".into(),
+                tr(lang, "figure.globe.peak_heat_flux").into(),
                 sm.peak_heat_flux.t_s,
                 MarkerKind::PeakHeating,
             );
         }
         if !ascent && sm.peak_deceleration.value > 0.0 {
             mark(
-                "peak g".into(),
+                tr(lang, "figure.globe.peak_g").into(),
                 sm.peak_deceleration.t_s,
                 MarkerKind::PeakDeceleration,
             );
@@ -234,12 +240,15 @@ impl GlobeScene {
             }
         }
         let end_label = match traj.touchdown() {
-            Some(td) => format!(
-                "touchdown {:.1} m/s · {}",
-                td.speed_m_s,
-                coordinates(td.lat_rad, td.lon_rad)
+            Some(td) => trf(
+                lang,
+                "figure.globe.touchdown",
+                &[
+                    ("v", &format!("{:.1}", td.speed_m_s)),
+                    ("place", &coordinates(td.lat_rad, td.lon_rad)),
+                ],
             ),
-            None => "stop".into(),
+            None => tr(lang, "figure.globe.stop").into(),
         };
         if !ascent {
             mark(end_label, sm.final_sample.t_s, MarkerKind::Stop);
@@ -247,14 +256,18 @@ impl GlobeScene {
         // The descent's events, after the others so that their labels take what room is left
         // (they happen within a few km of each other).
         for e in &traj.events {
-            let name = traj.event_item(e).unwrap_or("parachute");
+            let name = traj.event_item(e).map_or_else(
+                || tr(lang, "figure.event.parachute").into(),
+                |n| name_in(lang, n),
+            );
+            let named = |key: &str| trf(lang, key, &[("name", &name)]);
             let label = match e.kind {
-                EventKind::ParachuteDeploy => format!("{name} opens"),
-                EventKind::ParachuteInflated => format!("{name} full"),
-                EventKind::Jettison => "jettison".into(),
-                EventKind::ParachuteRelease => format!("{name} cut"),
-                EventKind::EngineIgnition => "ignition".into(),
-                EventKind::Gate => "gate".into(),
+                EventKind::ParachuteDeploy => named("figure.event.opens"),
+                EventKind::ParachuteInflated => named("figure.event.full"),
+                EventKind::Jettison => tr(lang, "figure.event.jettison").into(),
+                EventKind::ParachuteRelease => named("figure.event.cut"),
+                EventKind::EngineIgnition => tr(lang, "figure.event.ignition").into(),
+                EventKind::Gate => tr(lang, "figure.event.gate").into(),
                 _ => continue,
             };
             mark(label, e.t_s, MarkerKind::Descent);
@@ -287,8 +300,9 @@ impl GlobeScene {
         scene
     }
 
-    /// Colours the path by `quantity` (values along the path, the scale over their range).
-    pub fn colour_by(&mut self, traj: &Trajectory, quantity: PathQuantity) {
+    /// Colours the path by `quantity` (values along the path, the scale over their range; the
+    /// bar's name in `lang`).
+    pub fn colour_by(&mut self, traj: &Trajectory, quantity: PathQuantity, lang: Lang) {
         if quantity == PathQuantity::Plain || self.path.is_empty() {
             self.path_rgba.clear();
             self.colour_bar = None;
@@ -300,7 +314,7 @@ impl GlobeScene {
             .iter()
             .map(|v| rgba(scale_colour((v - lo) / (hi - lo)), 1.0))
             .collect();
-        self.colour_bar = Some((quantity.label().to_string(), lo, hi));
+        self.colour_bar = Some((quantity.label_in(lang).to_string(), lo, hi));
     }
 
     /// The path of `traj` lifted with this scene's altitude exaggeration (`n` points).

@@ -4,7 +4,20 @@
 use egui::Color32;
 
 use super::plots::{Curve, CurveStyle, PlotKind};
+use crate::i18n::{Lang, tr, trf};
 use crate::sim::theory::report::TheoryReport;
+
+/// The closed form's name in `lang` (Allen–Eggers, equilibrium glide).
+pub fn theory_name(rep: &TheoryReport, lang: Lang) -> &'static str {
+    tr(
+        lang,
+        match rep.regime {
+            "ballistic" => "figure.theory.allen_eggers",
+            "equilibrium-glide" => "figure.theory.equilibrium_glide",
+            _ => "figure.theory.none",
+        },
+    )
+}
 
 /// Plots that show a closed form.
 pub(crate) fn theory_applies(kind: PlotKind) -> bool {
@@ -19,9 +32,18 @@ pub(crate) fn theory_applies(kind: PlotKind) -> bool {
 
 /// The closed form along the run: at each sample's altitude, its speed, deceleration and
 /// convective heat flux (the nondimensional density stays the run's).
-pub(crate) fn theory_curve(rep: &TheoryReport, current: &Curve, color: Color32) -> Curve {
+pub(crate) fn theory_curve(
+    rep: &TheoryReport,
+    current: &Curve,
+    color: Color32,
+    lang: Lang,
+) -> Curve {
     let mut c = current.clone();
-    c.label = format!("{} (closed form)", rep.label());
+    c.label = trf(
+        lang,
+        "figure.closed_form",
+        &[("label", &theory_name(rep, lang))],
+    );
     c.style = CurveStyle::Dotted;
     c.color = Some(color);
     let mut samples = c.samples.to_vec();
@@ -37,7 +59,7 @@ pub(crate) fn theory_curve(rep: &TheoryReport, current: &Curve, color: Color32) 
 }
 
 /// The line under a plot's title: the closed form's value and its difference from the numbers.
-pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind) -> Option<String> {
+pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind, lang: Lang) -> Option<String> {
     let (q, unit) = match kind {
         PlotKind::Deceleration => match rep.regime {
             "ballistic" => ("peak_deceleration_g", "g"),
@@ -52,16 +74,20 @@ pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind) -> Option<String> 
     };
     let r = rep.row(q)?;
     let what = match q {
-        "peak_deceleration_g" => "peak",
-        "final_deceleration_g" => "at the end",
-        "peak_heat_flux_w_cm2" => "peak",
-        "peak_deceleration_altitude_km" => "peak-g altitude",
-        _ => "range",
+        "peak_deceleration_g" | "peak_heat_flux_w_cm2" => "figure.theory.peak",
+        "final_deceleration_g" => "figure.theory.at_the_end",
+        "peak_deceleration_altitude_km" => "figure.theory.peak_g_altitude",
+        _ => "figure.theory.range",
     };
-    Some(format!(
-        "{} {what} {:.1} {unit} ({:+.1} % of the numbers)",
-        rep.label(),
-        r.closed_form,
-        r.difference_percent
+    Some(trf(
+        lang,
+        "figure.theory.note",
+        &[
+            ("form", &theory_name(rep, lang)),
+            ("what", &tr(lang, what)),
+            ("value", &format!("{:.1}", r.closed_form)),
+            ("unit", &unit),
+            ("diff", &format!("{:+.1}", r.difference_percent)),
+        ],
     ))
 }

@@ -5,6 +5,7 @@
 use egui_plot::{Bar, BarChart, PlotPoint, PlotUi, Text};
 
 use super::theme::Theme;
+use crate::i18n::{Lang, tr};
 use crate::sim::ascent::DeltaVBudget;
 use crate::sim::units::m_to_km;
 
@@ -20,7 +21,7 @@ pub fn bar_row(i: usize) -> f64 {
     (BARS - 1 - i) as f64
 }
 
-/// The name of the bar on row `y`, empty between rows.
+/// The identifier of the bar on row `y` (`[figure.waterfall]` names it), empty between rows.
 pub fn bar_name(y: f64) -> &'static str {
     let r = y.round();
     if (y - r).abs() > 1e-6 || r < 0.0 || r >= BARS as f64 {
@@ -62,11 +63,12 @@ pub fn waterfall_bars(b: &DeltaVBudget) -> [(&'static str, f64, f64); BARS] {
     ]
 }
 
-/// Draws the waterfall of `b` with value labels.
-pub fn draw_waterfall(p: &mut PlotUi<'_>, b: &DeltaVBudget, theme: &Theme) {
+/// Draws the waterfall of `b` with value labels, the bars named in `lang`.
+pub fn draw_waterfall(p: &mut PlotUi<'_>, b: &DeltaVBudget, theme: &Theme, lang: Lang) {
     let bars = waterfall_bars(b);
     let mut chart = Vec::new();
-    for (i, (name, base, top)) in bars.iter().enumerate() {
+    for (i, (id, base, top)) in bars.iter().enumerate() {
+        let name = tr(lang, &format!("figure.waterfall.{id}"));
         let color = match i {
             0 => theme.curves[0],
             5 => theme.curves[1],
@@ -77,7 +79,7 @@ pub fn draw_waterfall(p: &mut PlotUi<'_>, b: &DeltaVBudget, theme: &Theme) {
                 .base_offset(*base)
                 .width(0.65)
                 .fill(color.gamma_multiply(0.85))
-                .name(*name)
+                .name(name)
                 .horizontal(),
         );
         let value = if i == 0 || i == 5 {

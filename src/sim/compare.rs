@@ -8,6 +8,7 @@ use super::trajectory::Trajectory;
 use super::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
 use super::vehicle::Bank;
 use super::world::PlanetModel;
+use crate::i18n::{Lang, model_in, tr, trf};
 
 /// The outcomes compared (edge units).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -116,16 +117,36 @@ pub const COUNTERPART_LIFT_TO_DRAG: f64 = 0.3;
 /// ballistic version of a lifting vehicle, or a gliding version (L/D 0.3, lift up) of a ballistic
 /// one.
 pub fn glide_counterpart(sc: &Scenario) -> (String, Trajectory) {
-    let ld = sc.world.vehicle.lift_to_drag;
-    let (label, ld) = if ld != 0.0 {
-        ("ballistic (L/D = 0)".to_string(), 0.0)
+    let ld = if sc.world.vehicle.lift_to_drag != 0.0 {
+        0.0
     } else {
-        (
-            format!("gliding (L/D = {COUNTERPART_LIFT_TO_DRAG}, lift up)"),
-            COUNTERPART_LIFT_TO_DRAG,
-        )
+        COUNTERPART_LIFT_TO_DRAG
     };
-    (label, fly_with_lift(sc, ld))
+    (counterpart_label(Lang::En, ld), fly_with_lift(sc, ld))
+}
+
+/// The name of the run flown at L/D `ld` with the lift up, in `lang`: ballistic at 0, else
+/// gliding.
+pub fn counterpart_label(lang: Lang, ld: f64) -> String {
+    if ld == 0.0 {
+        tr(lang, "figure.ballistic_run").to_string()
+    } else {
+        trf(lang, "figure.gliding_run", &[("ld", &ld)])
+    }
+}
+
+/// An overlay's label (a model's id, or a counterpart's English label) in `lang`; any other
+/// label as it is.
+pub fn overlay_label_in(lang: Lang, label: &str) -> String {
+    if let Some(m) = crate::sim::world::PlanetModel::by_id(label) {
+        return model_in(lang, m.id()).to_string();
+    }
+    for ld in [0.0, COUNTERPART_LIFT_TO_DRAG] {
+        if label == counterpart_label(Lang::En, ld) {
+            return counterpart_label(lang, ld);
+        }
+    }
+    label.to_string()
 }
 
 /// The scenario flown with L/D `ld` and the lift vector up.
@@ -149,11 +170,8 @@ pub fn glide_vs_ballistic(sc: &Scenario, lift_to_drag: Option<f64>) -> Result<Co
     Ok(Comparison {
         title: "gliding against ballistic entry (2.8): same vehicle, same entry state".into(),
         runs: vec![
-            ("ballistic (L/D = 0)".into(), fly_with_lift(sc, 0.0)),
-            (
-                format!("gliding (L/D = {ld}, lift up)"),
-                fly_with_lift(sc, ld),
-            ),
+            (counterpart_label(Lang::En, 0.0), fly_with_lift(sc, 0.0)),
+            (counterpart_label(Lang::En, ld), fly_with_lift(sc, ld)),
         ],
     })
 }

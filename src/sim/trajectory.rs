@@ -226,6 +226,39 @@ pub enum EventKind {
 }
 
 impl EventKind {
+    /// Every kind of event.
+    pub const ALL: [EventKind; 29] = [
+        Self::AltitudeReached,
+        Self::GroundImpact,
+        Self::SpeedReached,
+        Self::SkipOut,
+        Self::Apoapsis,
+        Self::Periapsis,
+        Self::SwitchedToCartesian,
+        Self::DecelerationOnset,
+        Self::HypersonicEnd,
+        Self::Subsonic,
+        Self::ParachuteDeploy,
+        Self::ParachuteInflated,
+        Self::Jettison,
+        Self::ParachuteRelease,
+        Self::ParachuteNotDeployed,
+        Self::EngineIgnition,
+        Self::EngineBurnout,
+        Self::EngineCutoff,
+        Self::EngineNotIgnited,
+        Self::Gate,
+        Self::Touchdown,
+        Self::TerminalDescent,
+        Self::Supersonic,
+        Self::StageIgnition,
+        Self::StageBurnout,
+        Self::Staging,
+        Self::FairingJettison,
+        Self::PitchOver,
+        Self::OrbitInsertion,
+    ];
+
     /// Machine-readable identifier (as in the JSON).
     pub fn id(self) -> &'static str {
         match self {

@@ -25,10 +25,12 @@ pub(super) fn ranged(
         } else {
             format!(" {unit}")
         };
-        Err(ScenarioError::new(
+        let mut e = ScenarioError::new(
             key,
             format!("{} is out of range: allowed {range}{unit}", number(v)),
-        ))
+        );
+        e.out_of_range = Some((number(v), format!("{range}{unit}")));
+        Err(e)
     }
 }
 

@@ -37,6 +37,9 @@ pub struct ScenarioError {
     pub key: String,
     /// What is wrong, with the value and the allowed range.
     pub message: String,
+    /// For a value out of its range: the value and the range as written (`[0, 90] deg`), so
+    /// that the app can say it in its language.
+    pub out_of_range: Option<(String, String)>,
 }
 
 impl ScenarioError {
@@ -44,6 +47,20 @@ impl ScenarioError {
         Self {
             key: key.into(),
             message: message.into(),
+            out_of_range: None,
+        }
+    }
+
+    /// The error in `lang`: a value out of range in that language's words (`[core.error]`),
+    /// any other as the core writes it (English; it names the key either way).
+    pub fn describe_in(&self, lang: crate::i18n::Lang) -> String {
+        match &self.out_of_range {
+            Some((value, range)) => crate::i18n::trf(
+                lang,
+                "core.error.out_of_range",
+                &[("key", &self.key), ("value", value), ("range", range)],
+            ),
+            None => self.to_string(),
         }
     }
 }

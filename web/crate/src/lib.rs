@@ -16,6 +16,7 @@ use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
 
+use edla::app::i18n::{Lang, trf};
 use edla::app::inputs::Input;
 use edla::app::{AppState, EdlaApp, Platform};
 use wasm_bindgen::prelude::*;
@@ -45,7 +46,7 @@ fn repaint() {
 }
 
 impl Platform for WebPlatform {
-    fn save(&mut self, name: &str, bytes: &[u8], mime: &str) -> String {
+    fn save(&mut self, name: &str, bytes: &[u8], mime: &str, lang: Lang) -> String {
         let download = || -> Result<(), JsValue> {
             let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
             let opts = web_sys::BlobPropertyBag::new();
@@ -64,8 +65,12 @@ impl Platform for WebPlatform {
             Ok(())
         };
         match download() {
-            Ok(()) => format!("downloaded {name}"),
-            Err(e) => format!("{name}: download failed: {e:?}"),
+            Ok(()) => trf(lang, "status.downloaded", &[("name", &name)]),
+            Err(e) => trf(
+                lang,
+                "status.download_failed",
+                &[("name", &name), ("error", &format!("{e:?}"))],
+            ),
         }
     }
 
@@ -93,7 +98,7 @@ impl Platform for WebPlatform {
         }
     }
 
-    fn pick_toml(&mut self) -> Result<(), String> {
+    fn pick_toml(&mut self, _lang: Lang) -> Result<(), String> {
         let imports = self.imports.clone();
         let pick = || -> Result<(), JsValue> {
             let input: web_sys::HtmlInputElement = window()
@@ -134,11 +139,15 @@ impl Platform for WebPlatform {
         pick().map_err(|e| format!("file picker: {e:?}"))
     }
 
-    fn open_lessons(&mut self, lang: edla::app::i18n::Lang) -> String {
+    fn open_lessons(&mut self, lang: Lang) -> String {
         let url = format!("./lessons/{}/index.html", lang.id());
         match window().open_with_url_and_target(&url, "_blank") {
-            Ok(_) => format!("opened the lessons ({url})"),
-            Err(e) => format!("{url}: could not open: {e:?}"),
+            Ok(_) => trf(lang, "status.lessons_opened", &[("url", &url)]),
+            Err(e) => trf(
+                lang,
+                "status.lessons_failed",
+                &[("url", &url), ("error", &format!("{e:?}"))],
+            ),
         }
     }
 
