@@ -132,3 +132,39 @@ fn no_english_word_is_left_in_the_italian_monte_carlo_figure() {
     );
     assert!(!leftovers(&fig(Lang::En), &only).is_empty());
 }
+
+#[test]
+fn the_theory_panel_speaks_italian_for_every_preset() {
+    use edla::sim::theory::report::TheoryReport;
+    let only = english_only();
+    let en = Lang::En.table();
+    let mut found = Vec::new();
+    let mut notes = 0;
+    for p in PRESETS {
+        let rep = TheoryReport::of(&p.scenario().run());
+        // The English notes are the JSON's and the command line's, unchanged.
+        assert_eq!(rep.notes, rep.notes_in(Lang::En), "{}", p.id);
+        let mut texts = rep.notes_in(Lang::It);
+        notes += texts.len();
+        texts.push(rep.label_in(Lang::It).to_string());
+        texts.push(rep.assumptions_in(Lang::It).to_string());
+        for t in texts {
+            if words(&t).iter().any(|w| only.contains(w)) {
+                found.push(format!("{}: {t}", p.id));
+            }
+        }
+        for r in &rep.rows {
+            let key = format!("analysis.row.{}", r.quantity);
+            assert!(en.contains_key(&key), "i18n/en.toml lacks {key}");
+        }
+    }
+    assert!(
+        notes >= 10,
+        "only {notes} notes: the check would see little"
+    );
+    assert!(
+        found.is_empty(),
+        "English in the Italian theory panel:\n{}",
+        found.join("\n")
+    );
+}

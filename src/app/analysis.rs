@@ -41,21 +41,35 @@ pub fn theory_table(ui: &mut egui::Ui, st: &AppState) {
         RichText::new(trf(
             st.lang,
             "analysis.closed_form",
-            &[("name", &rep.label())],
+            &[("name", &rep.label_in(st.lang))],
         ))
         .strong(),
     )
-    .on_hover_text(rep.assumptions);
+    .on_hover_text(rep.assumptions_in(st.lang));
+    let l = st.lang;
     egui::Grid::new("theory_grid").striped(true).show(ui, |ui| {
+        if !rep.rows.is_empty() {
+            for h in [
+                "analysis.quantity",
+                "analysis.closed",
+                "analysis.numbers",
+                "analysis.difference",
+            ] {
+                ui.label(RichText::new(tr(l, h)).small().strong());
+            }
+            ui.end_row();
+        }
         for r in &rep.rows {
-            ui.label(&r.quantity);
+            let name = crate::i18n::lookup(l, &format!("analysis.row.{}", r.quantity));
+            ui.label(name.unwrap_or(&r.quantity))
+                .on_hover_text(&r.quantity);
             ui.label(RichText::new(format!("{:.4}", r.closed_form)).monospace());
             ui.label(RichText::new(format!("{:.4}", r.numerical)).monospace());
             ui.label(RichText::new(format!("{:+.1} %", r.difference_percent)).monospace());
             ui.end_row();
         }
     });
-    for n in &rep.notes {
+    for n in rep.notes_in(l) {
         ui.label(RichText::new(n).small());
     }
 }
@@ -91,7 +105,7 @@ pub fn comparison_table(ui: &mut egui::Ui, st: &AppState) {
             }
             ui.end_row();
             for (label, t) in &st.variants {
-                let o = Outcome::of(label, t);
+                let o = Outcome::of(&crate::sim::compare::overlay_label_in(l, label), t);
                 ui.label(&o.label);
                 for (_, d) in o.differences_percent(&current) {
                     ui.label(RichText::new(format!("{d:+.1} %")).monospace());

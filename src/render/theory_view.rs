@@ -8,15 +8,8 @@ use crate::i18n::{Lang, tr, trf};
 use crate::sim::theory::report::TheoryReport;
 
 /// The closed form's name in `lang` (Allen–Eggers, equilibrium glide).
-pub fn theory_name(rep: &TheoryReport, lang: Lang) -> &'static str {
-    tr(
-        lang,
-        match rep.regime {
-            "ballistic" => "figure.theory.allen_eggers",
-            "equilibrium-glide" => "figure.theory.equilibrium_glide",
-            _ => "figure.theory.none",
-        },
-    )
+fn theory_name(rep: &TheoryReport, lang: Lang) -> &'static str {
+    rep.label_in(lang)
 }
 
 /// Plots that show a closed form.

@@ -7,6 +7,7 @@ use serde::Serialize;
 use super::allen_eggers::BallisticEntry;
 use super::fit::{ExponentialFit, fit};
 use super::glide::EquilibriumGlide;
+use crate::i18n::{Lang, tr, trf};
 use crate::sim::heating::{
     RadiativeGas, tauber_sutton_density_ok, tauber_sutton_min_speed_m_s,
     tauber_sutton_nose_radius_ok,
@@ -41,6 +42,43 @@ pub struct TheoryRow {
     pub difference_percent: f64,
 }
 
+/// A remark of the report in words of any language: its sentence `[core.theory] key` with the
+/// values `vars`, and `outside`, the parts of a relation's range the run left (listed after
+/// `[core.theory] outside`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// The sentence's key under `core.theory`.
+    pub key: &'static str,
+    /// Its placeholders' values, formatted.
+    pub vars: Vec<(&'static str, String)>,
+    /// The ranges left, each a note of its own (`nose_radius_outside`, `density_outside`).
+    pub outside: Vec<Note>,
+}
+
+impl Note {
+    fn new(key: &'static str, vars: Vec<(&'static str, String)>) -> Self {
+        Self {
+            key,
+            vars,
+            outside: Vec::new(),
+        }
+    }
+
+    /// The note in `lang`.
+    pub fn text_in(&self, lang: Lang) -> String {
+        let outside = if self.outside.is_empty() {
+            String::new()
+        } else {
+            let list: Vec<String> = self.outside.iter().map(|n| n.text_in(lang)).collect();
+            trf(lang, "core.theory.outside", &[("list", &list.join(", "))])
+        };
+        let mut vars: Vec<(&str, &dyn std::fmt::Display)> =
+            self.vars.iter().map(|(k, v)| (*k, v as _)).collect();
+        vars.push(("outside", &outside));
+        trf(lang, &format!("core.theory.{}", self.key), &vars)
+    }
+}
+
 /// A value along the closed form, at one sample of the run (edge units).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TheoryPoint {
@@ -67,8 +105,11 @@ pub struct TheoryReport {
     pub closed_form: Option<ClosedForm>,
     /// Closed form against numbers.
     pub rows: Vec<TheoryRow>,
-    /// Remarks (why a closed form does not apply, validity of correlations, …).
+    /// Remarks (why a closed form does not apply, validity of correlations, …), in English.
     pub notes: Vec<String>,
+    /// The same remarks in any language ([`TheoryReport::notes_in`]).
+    #[serde(skip)]
+    pub note_parts: Vec<Note>,
     /// Sutton–Graves k (kg^½/m) and nose radius (m) used for the heat closed forms.
     #[serde(skip)]
     heat: Option<(f64, f64)>,
@@ -112,39 +153,43 @@ fn peak_rows(
 
 /// The radiative heating of a run in one line, with where it lies outside Tauber & Sutton's
 /// fitted ranges.
-fn radiative_note(traj: &Trajectory, gas: RadiativeGas) -> String {
+fn radiative_note(traj: &Trajectory, gas: RadiativeGas) -> Note {
     let (w, s) = (&traj.world, &traj.summary);
     let p = &s.peak_radiative_heat_flux;
     if p.value == 0.0 {
-        return format!(
-            "radiative (Tauber–Sutton): none; the speed stays below the relation's lowest {:.1} km/s",
-            m_to_km(tauber_sutton_min_speed_m_s(gas))
-        );
+        let v = format!("{:.1}", m_to_km(tauber_sutton_min_speed_m_s(gas)));
+        return Note::new("radiative_none", vec![("v", v)]);
     }
     let rn = w.vehicle.nose_radius_m;
     let rho = w.atmosphere.at(p.alt_m).density_kg_m3;
-    let mut outside = Vec::new();
+    let mut note = Note::new(
+        "radiative",
+        vec![
+            ("q", format!("{:.2}", w_m2_to_w_cm2(p.value))),
+            ("h", format!("{:.1}", m_to_km(p.alt_m))),
+            (
+                "total_q",
+                format!("{:.1}", w_m2_to_w_cm2(s.peak_total_heat_flux.value)),
+            ),
+            (
+                "total_load",
+                format!("{:.1}", j_m2_to_j_cm2(s.total_heat_load_j_m2)),
+            ),
+        ],
+    );
     if !tauber_sutton_nose_radius_ok(rn) {
-        outside.push(format!("nose radius {rn} m (fitted 0.3–3 m)"));
+        note.outside.push(Note::new(
+            "nose_radius_outside",
+            vec![("rn", rn.to_string())],
+        ));
     }
     if !tauber_sutton_density_ok(gas, rho) {
-        outside.push(format!("density {rho:.2e} kg/m³ at the peak"));
+        note.outside.push(Note::new(
+            "density_outside",
+            vec![("rho", format!("{rho:.2e}"))],
+        ));
     }
-    let outside = if outside.is_empty() {
-        String::new()
-    } else {
-        format!(
-            " — outside the relation's fitted range: {}",
-            outside.join(", ")
-        )
-    };
-    format!(
-        "radiative (Tauber–Sutton): peak {:.2} W/cm² at {:.1} km; total heat flux peak {:.1} W/cm²; total heat load {:.1} J/cm²{outside}",
-        w_m2_to_w_cm2(p.value),
-        m_to_km(p.alt_m),
-        w_m2_to_w_cm2(s.peak_total_heat_flux.value),
-        j_m2_to_j_cm2(s.total_heat_load_j_m2),
-    )
+    note
 }
 
 impl TheoryReport {
@@ -157,36 +202,32 @@ impl TheoryReport {
         let h0 = start.alt_m;
         let beta = v.ballistic_coefficient_kg_m2(HYPERSONIC_MACH_FOR_BETA);
         let heat = w.planet.sutton_graves_k.map(|k| (k, v.nose_radius_m));
-        let mut notes = Vec::new();
-        let none = |why: String, notes: Vec<String>| TheoryReport {
-            regime: "none",
-            source: "",
-            assumptions: "",
-            fit: None,
-            closed_form: None,
-            rows: Vec::new(),
-            notes: [vec![why], notes].concat(),
-            heat,
+        let mut notes: Vec<Note> = Vec::new();
+        let none = |why: Note, notes: Vec<Note>| {
+            TheoryReport {
+                regime: "none",
+                source: "",
+                assumptions: "",
+                fit: None,
+                closed_form: None,
+                rows: Vec::new(),
+                notes: Vec::new(),
+                note_parts: [vec![why], notes].concat(),
+                heat,
+            }
+            .with_english_notes()
         };
+        let why = |key: &'static str| Note::new(key, Vec::new());
         if w.ascent.is_some() {
-            return none(
-                "an ascent: the entry closed forms do not apply (the rocket equation and the Δv budget stand beside the numbers instead)".into(),
-                notes,
-            );
+            return none(why("ascent"), notes);
         }
         if !w.atmosphere.at(0.0).density_kg_m3.is_finite()
             || w.atmosphere.at(0.0).density_kg_m3 <= 0.0
         {
-            return none(
-                "no atmosphere: the entry closed forms do not apply".into(),
-                notes,
-            );
+            return none(why("no_atmosphere"), notes);
         }
         if start.flight_path_rad >= 0.0 {
-            return none(
-                "the run does not start descending: the entry closed forms do not apply".into(),
-                notes,
-            );
+            return none(why("not_descending"), notes);
         }
         // Fit the atmosphere around the run's peak deceleration, ±1.5 planet scale heights.
         let hp = s.peak_deceleration.alt_m;
@@ -195,19 +236,24 @@ impl TheoryReport {
             &w.atmosphere,
             ((hp - band).max(0.0), (hp + band).min(h0.max(1.0))),
         ) else {
-            return none(
-                "the atmosphere could not be fitted by an exponential".into(),
-                notes,
-            );
+            return none(why("no_fit"), notes);
         };
         let bank0 = v.bank_rad(0.0, start.speed_m_s);
         let vertical_ld = v.lift_to_drag * bank0.dcos();
         let f = &s.final_sample;
         if s.peak_heat_flux_dkr.value > 0.0 {
-            notes.push(format!(
-                "second convective correlation: Detra–Kemp–Riddell peak {:.1} W/cm² against Sutton–Graves {:.1} W/cm²",
-                w_m2_to_w_cm2(s.peak_heat_flux_dkr.value),
-                w_m2_to_w_cm2(s.peak_heat_flux.value)
+            notes.push(Note::new(
+                "dkr",
+                vec![
+                    (
+                        "dkr",
+                        format!("{:.1}", w_m2_to_w_cm2(s.peak_heat_flux_dkr.value)),
+                    ),
+                    (
+                        "sg",
+                        format!("{:.1}", w_m2_to_w_cm2(s.peak_heat_flux.value)),
+                    ),
+                ],
             ));
         }
         if let Some(gas) = w.planet.radiative_gas {
@@ -256,18 +302,21 @@ impl TheoryReport {
             return TheoryReport {
                 regime: "ballistic",
                 source: "Allen & Eggers, NACA Report 1381 (1958)",
-                assumptions: "no gravity, no lift, constant flight-path angle, exponential atmosphere, flat planet",
+                assumptions: tr(Lang::En, "core.theory.assumes_ballistic"),
                 fit: Some(fit),
                 closed_form: Some(ClosedForm::Ballistic(e)),
                 rows,
-                notes,
+                notes: Vec::new(),
+                note_parts: notes,
                 heat,
-            };
+            }
+            .with_english_notes();
         }
         if vertical_ld <= 0.0 {
             return none(
-                format!(
-                    "vertical L/D = (L/D) cos σ = {vertical_ld:.3} at the start: no equilibrium glide (it needs lift up)"
+                Note::new(
+                    "no_vertical_lift",
+                    vec![("ld", format!("{vertical_ld:.3}"))],
                 ),
                 notes,
             );
@@ -283,9 +332,9 @@ impl TheoryReport {
         };
         let v0 = start.speed_m_s;
         if g.u(v0) >= 1.0 {
-            notes.push(format!(
-                "the entry speed is {:.3} of circular: the equilibrium glide starts below circular speed, so range and time are compared from there",
-                g.u(v0)
+            notes.push(Note::new(
+                "above_circular",
+                vec![("u", format!("{:.3}", g.u(v0)))],
             ));
         }
         let v0c = v0.min(0.999 * g.circular_speed_m_s());
@@ -329,12 +378,34 @@ impl TheoryReport {
         TheoryReport {
             regime: "equilibrium-glide",
             source: "equilibrium glide, NACA Report 1382 (Eggers, Allen & Neice, 1958)",
-            assumptions: "γ ≈ 0 and γ̇ ≈ 0: lift balances weight less the centrifugal term; constant L/D and bank; exponential atmosphere",
+            assumptions: tr(Lang::En, "core.theory.assumes_glide"),
             fit: Some(g.fit.clone()),
             closed_form: Some(ClosedForm::Glide(g)),
             rows,
-            notes,
+            notes: Vec::new(),
+            note_parts: notes,
             heat,
+        }
+        .with_english_notes()
+    }
+
+    /// Fills `notes` with the English of `note_parts` (the JSON's and the command line's).
+    fn with_english_notes(mut self) -> Self {
+        self.notes = self.notes_in(Lang::En);
+        self
+    }
+
+    /// The remarks in `lang`.
+    pub fn notes_in(&self, lang: Lang) -> Vec<String> {
+        self.note_parts.iter().map(|n| n.text_in(lang)).collect()
+    }
+
+    /// What the closed form assumes, in `lang` (empty without one).
+    pub fn assumptions_in(&self, lang: Lang) -> &'static str {
+        match self.regime {
+            "ballistic" => tr(lang, "core.theory.assumes_ballistic"),
+            "equilibrium-glide" => tr(lang, "core.theory.assumes_glide"),
+            _ => "",
         }
     }
 
@@ -359,13 +430,21 @@ impl TheoryReport {
         }
     }
 
-    /// A short label for plot legends.
+    /// A short label for plot legends, in English.
     pub fn label(&self) -> &'static str {
-        match self.regime {
-            "ballistic" => "Allen–Eggers",
-            "equilibrium-glide" => "equilibrium glide",
-            _ => "no closed form",
-        }
+        self.label_in(Lang::En)
+    }
+
+    /// The closed form's short name in `lang` (Allen–Eggers, equilibrium glide).
+    pub fn label_in(&self, lang: Lang) -> &'static str {
+        tr(
+            lang,
+            match self.regime {
+                "ballistic" => "figure.theory.allen_eggers",
+                "equilibrium-glide" => "figure.theory.equilibrium_glide",
+                _ => "figure.theory.none",
+            },
+        )
     }
 
     /// A row by quantity name.
