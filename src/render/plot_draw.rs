@@ -24,13 +24,20 @@ pub fn show_plot(
 ) -> egui_plot::PlotResponse<()> {
     let (_, yl) = spec.kind.axis_labels_in(spec.lang);
     let xl = spec.kind.x_label_in(spec.log_time, spec.lang);
-    let line_h = |style| ui.text_style_height(&style) + ui.spacing().item_spacing.y;
-    let title_h = line_h(egui::TextStyle::Body)
-        + if spec.note.is_some() {
-            line_h(egui::TextStyle::Small)
-        } else {
-            0.0
-        };
+    // The title and the note take the lines they wrap to in the plot's width (a long Italian
+    // title takes two): the plot gets the rest, so that its x axis is not cut off.
+    let wrapped_h = |text: &str, style: egui::TextStyle| {
+        let font = style.resolve(ui.style());
+        let galley = ui
+            .painter()
+            .layout(text.to_string(), font, egui::Color32::WHITE, size.x);
+        galley.size().y + ui.spacing().item_spacing.y
+    };
+    let title_h = wrapped_h(spec.kind.title_in(spec.lang), egui::TextStyle::Body)
+        + spec
+            .note
+            .as_deref()
+            .map_or(0.0, |n| wrapped_h(n, egui::TextStyle::Small));
     ui.vertical(|ui| {
         ui.label(
             egui::RichText::new(spec.kind.title_in(spec.lang))
@@ -54,6 +61,12 @@ pub fn show_plot(
         let y_range = fold_range(1);
         let x_range = fold_range(0);
         let plot_h = (size.y - title_h).max(40.0);
+        // The event labels' widths (the plot places them so that neighbours do not overlap).
+        let event_px: Vec<f32> = spec
+            .events
+            .iter()
+            .map(|(_, l)| plot_layout::widest_px(ui, std::slice::from_ref(l)))
+            .collect();
         let mut plot = Plot::new(id).width(size.x).height(plot_h);
         // What the y axis includes beyond the data (0, room for the peaks' labels).
         let mut y_includes: Vec<f64> = Vec::new();
@@ -223,7 +236,7 @@ pub fn show_plot(
                     return;
                 }
                 draw_bands(p, spec, theme, y_range);
-                draw_events(p, spec, theme, y_range);
+                draw_events(p, spec, theme, y_range, &event_px, size.x - y_axis_w);
                 for (i, c) in spec.curves.iter().enumerate() {
                     let color = c
                         .color

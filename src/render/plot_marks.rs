@@ -92,6 +92,8 @@ pub(crate) fn draw_events(
     spec: &PlotSpec,
     theme: &Theme,
     y_range: (f64, f64),
+    label_px: &[f32],
+    frame_px: f32,
 ) {
     if !spec.kind.time_axis() || !y_range.0.is_finite() || !y_range.1.is_finite() {
         return;
@@ -113,19 +115,32 @@ pub(crate) fn draw_events(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
             (a.min(q[0]), b.max(q[0]))
         });
-    // Each label goes on the first of five rows whose last label is far enough to the left.
-    let mut row_ends = [f64::NEG_INFINITY; 5];
-    for (t, label) in &spec.events {
+    // The plot's data units per pixel along x, to know how far a label reaches: the data's
+    // span and egui_plot's 5 % margins on each side over the frame's width (the transform
+    // itself is the previous frame's, absent in a one-shot render).
+    let units_per_px = 1.1 * (x_hi - x_lo) / f64::from(frame_px.max(1.0));
+    // Each label goes on the first of five rows where it overlaps no label already there (its
+    // measured width); failing that, on the row whose labels end furthest to the left.
+    let mut rows: [Vec<(f64, f64)>; 5] = Default::default();
+    for (i, (t, label)) in spec.events.iter().enumerate() {
         let x = time_x(*t, spec.log_time);
-        let room = 0.22 * (x_hi - x_lo);
-        let k = (0..row_ends.len())
-            .find(|&r| x - row_ends[r] > room)
-            .unwrap_or_else(|| {
-                (0..row_ends.len())
-                    .min_by(|&a, &b| row_ends[a].total_cmp(&row_ends[b]))
-                    .unwrap_or(0)
-            });
-        row_ends[k] = x;
+        let right_anchored = x > x_lo + 0.75 * (x_hi - x_lo);
+        let w = f64::from(label_px.get(i).copied().unwrap_or(0.0) + 6.0) * units_per_px;
+        let span = if right_anchored {
+            (x - w, x)
+        } else {
+            (x, x + w)
+        };
+        let free = |r: &Vec<(f64, f64)>| r.iter().all(|&(a, b)| span.1 < a || span.0 > b);
+        let k = rows.iter().position(free).unwrap_or_else(|| {
+            (0..rows.len())
+                .min_by(|&a, &b| {
+                    let end = |r: usize| rows[r].iter().map(|q| q.1).fold(f64::MIN, f64::max);
+                    end(a).total_cmp(&end(b))
+                })
+                .unwrap_or(0)
+        });
+        rows[k].push(span);
         p.vline(
             VLine::new("", x)
                 .color(color)
@@ -134,7 +149,7 @@ pub(crate) fn draw_events(
         );
         let y = hi - (hi - lo) * (0.04 + 0.09 * k as f64);
         // Labels in the right quarter extend to the left, so that they stay inside the plot.
-        let (anchor, text) = if x > x_lo + 0.75 * (x_hi - x_lo) {
+        let (anchor, text) = if right_anchored {
             (egui::Align2::RIGHT_TOP, format!("{label} "))
         } else {
             (egui::Align2::LEFT_TOP, format!(" {label}"))
