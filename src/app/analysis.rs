@@ -105,7 +105,7 @@ pub fn comparison_table(ui: &mut egui::Ui, st: &AppState) {
             }
             ui.end_row();
             for (label, t) in &st.variants {
-                let o = Outcome::of(&crate::sim::compare::overlay_label_in(l, label), t);
+                let o = Outcome::of(crate::sim::compare::overlay_label_in(l, label), t);
                 ui.label(&o.label);
                 for (_, d) in o.differences_percent(&current) {
                     ui.label(RichText::new(format!("{d:+.1} %")).monospace());
