@@ -7,24 +7,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use edla::app::inputs::Input;
-use edla::app::{AppState, Platform, UiState, app_ui};
-
-struct NoFiles;
-
-impl Platform for NoFiles {
-    fn save(
-        &mut self,
-        name: &str,
-        _bytes: &[u8],
-        _mime: &str,
-        _lang: edla::app::i18n::Lang,
-    ) -> String {
-        format!("(not saved: {name})")
-    }
-    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
-        Err("no renderer in the benchmark".into())
-    }
-}
+use edla::app::{NoFiles, UiState, app_ui};
 
 /// The views the browser test times, at its 1280×720 viewport.
 const QUERIES: [(&str, &str); 4] = [

@@ -1,25 +1,8 @@
 //! Draws the interactive app's window content offscreen into a PNG (the same egui code the
 //! window and the browser run): `cargo run --example app_screenshot -- "preset=apollo-skip" out.png 1280x800`.
 
-use edla::app::{AppState, Platform, UiState, app_ui};
+use edla::app::{NoFiles, UiState, app_ui};
 use edla::render::{Gpu, OffscreenRenderer, Theme};
-
-struct NoFiles;
-
-impl Platform for NoFiles {
-    fn save(
-        &mut self,
-        name: &str,
-        _bytes: &[u8],
-        _mime: &str,
-        _lang: edla::app::i18n::Lang,
-    ) -> String {
-        format!("(not saved: {name})")
-    }
-    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
-        Err("not here".into())
-    }
-}
 
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();

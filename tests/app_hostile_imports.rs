@@ -4,9 +4,9 @@
 
 #![cfg(feature = "app")]
 
-use edla::app::AppState;
 use edla::app::import::text_of;
 use edla::app::state::APP_MAX_STEPS;
+use edla::app::{AppState, NoFiles};
 use edla::sim::preset;
 use edla::sim::trajectory::StopReason;
 
@@ -120,24 +120,6 @@ impl egui::DroppedFile for DiskFile {
     fn bytes(&self) -> Result<Vec<u8>, String> {
         std::fs::read(&self.0).map_err(|e| e.to_string())
     }
-}
-
-struct NoFiles;
-
-impl edla::app::Platform for NoFiles {
-    fn save(
-        &mut self,
-        name: &str,
-        _bytes: &[u8],
-        _mime: &str,
-        _lang: edla::app::i18n::Lang,
-    ) -> String {
-        format!("not saved: {name}")
-    }
-    fn render_png(&mut self, _st: &AppState) -> Result<Vec<u8>, String> {
-        Err("no renderer here".into())
-    }
-    fn set_query(&mut self, _q: &str) {}
 }
 
 /// Through the UI (egui_kittest): a file over 1 MiB dropped on the window is refused by its

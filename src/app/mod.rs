@@ -14,6 +14,7 @@ pub mod import;
 pub mod inputs;
 pub mod lessons;
 pub mod montecarlo;
+pub mod no_files;
 pub mod state;
 mod timeline;
 mod top_bar;
@@ -24,6 +25,7 @@ pub mod views;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 
+pub use no_files::NoFiles;
 pub use state::AppState;
 pub use ui::{Platform, UiState, app_ui};
 
