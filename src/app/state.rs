@@ -404,7 +404,6 @@ impl AppState {
     pub fn rebuild_figure(&mut self) {
         if let Some(f) = self.monte_carlo_figure() {
             self.figure = f;
-            self.figure.set_lang(self.lang);
             return;
         }
         let lang = self.lang;
@@ -441,7 +440,6 @@ impl AppState {
             Theme::new(self.theme),
             &options,
         );
-        self.figure.set_lang(self.lang);
         if !self.camera_follows {
             self.figure.camera = camera;
             self.figure.auto_framed = false;

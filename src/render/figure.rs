@@ -77,15 +77,6 @@ pub struct Figure {
 }
 
 impl Figure {
-    /// Writes the plots' titles and axes and the globe's captions in `lang` (the labels built
-    /// with the figure keep the language it was built in: build it in `lang` for all of them).
-    pub fn set_lang(&mut self, lang: Lang) {
-        self.lang = lang;
-        for p in &mut self.plots {
-            p.lang = lang;
-        }
-    }
-
     /// The figure of `traj` (the current run) with `overlays` (label, trajectory) dashed beside
     /// it, and a cursor at `time_s`: the default four plots, no closed form.
     pub fn new(
@@ -292,6 +283,10 @@ impl Figure {
             ),
             None => traj.stop_reason.describe_in(lang),
         };
+        let (planet, model) = (
+            planet_in(lang, &traj.world.planet),
+            model_in(lang, traj.world.model.id()),
+        );
         let summary = if traj.world.ascent.is_some() {
             super::ascent_view::ascent_summary(traj, lang)
         } else if s.peak_heat_flux.value > 0.0 {
@@ -299,8 +294,8 @@ impl Figure {
                 lang,
                 "figure.summary_entry",
                 &[
-                    ("planet", &planet_in(lang, &traj.world.planet)),
-                    ("model", &model_in(lang, traj.world.model.id())),
+                    ("planet", &planet),
+                    ("model", &model),
                     ("g", &format!("{:.1}", s.peak_deceleration.value)),
                     (
                         "g_alt",
@@ -321,8 +316,8 @@ impl Figure {
                 lang,
                 "figure.summary_airless",
                 &[
-                    ("planet", &planet_in(lang, &traj.world.planet)),
-                    ("model", &model_in(lang, traj.world.model.id())),
+                    ("planet", &planet),
+                    ("model", &model),
                     ("g", &format!("{:.2}", s.peak_deceleration.value)),
                     ("ending", &ending),
                 ],

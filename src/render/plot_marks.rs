@@ -105,11 +105,8 @@ pub(crate) fn draw_events(
         y_range.1,
     );
     let color = theme.text.gamma_multiply(0.55);
-    let xs = spec
-        .curves
-        .first()
-        .map(|c| c.points(spec.kind, spec.log_time))
-        .unwrap_or_default();
+    // The first curve's cached points (not recomputed each frame).
+    let xs: &[[f64; 2]] = spec.curve_points().first().map_or(&[], Vec::as_slice);
     let (x_lo, x_hi) = xs
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {

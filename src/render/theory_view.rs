@@ -7,11 +7,6 @@ use super::plots::{Curve, CurveStyle, PlotKind};
 use crate::i18n::{Lang, tr, trf};
 use crate::sim::theory::report::TheoryReport;
 
-/// The closed form's name in `lang` (Allen–Eggers, equilibrium glide).
-fn theory_name(rep: &TheoryReport, lang: Lang) -> &'static str {
-    rep.label_in(lang)
-}
-
 /// Plots that show a closed form.
 pub(crate) fn theory_applies(kind: PlotKind) -> bool {
     matches!(
@@ -35,7 +30,7 @@ pub(crate) fn theory_curve(
     c.label = trf(
         lang,
         "figure.closed_form",
-        &[("label", &theory_name(rep, lang))],
+        &[("label", &rep.label_in(lang))],
     );
     c.style = CurveStyle::Dotted;
     c.color = Some(color);
@@ -76,7 +71,7 @@ pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind, lang: Lang) -> Opt
         lang,
         "figure.theory.note",
         &[
-            ("form", &theory_name(rep, lang)),
+            ("form", &rep.label_in(lang)),
             ("what", &tr(lang, what)),
             ("value", &format!("{:.1}", r.closed_form)),
             ("unit", &unit),

@@ -14,6 +14,7 @@ pub mod descent;
 pub mod dispersion;
 pub mod dynamics;
 pub mod equation_terms;
+pub mod event;
 pub mod forces;
 pub mod gravity;
 pub mod heating;
