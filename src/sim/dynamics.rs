@@ -86,6 +86,25 @@ pub struct Observation {
     pub conditions: FlightConditions,
 }
 
+impl Observation {
+    /// The observation of a spherical-form state `y` at `t_s` whose flight conditions are
+    /// already known (from [`World::derivative_and_conditions`] at the same `t_s` and `y`).
+    pub(crate) fn of_spherical(
+        world: &World,
+        t_s: f64,
+        y: &StateVector,
+        conditions: FlightConditions,
+    ) -> Self {
+        let state = SphericalState::from_vector(y);
+        Self {
+            t_s,
+            alt_m: state.r_m - world.planet.radius_m,
+            state,
+            conditions,
+        }
+    }
+}
+
 impl World {
     /// Time derivative of the state vector `y` at time `t_s` in the formulation `f`, with nothing
     /// of the descent system deployed.
@@ -147,7 +166,38 @@ impl World {
         }
     }
 
+    /// [`Self::derivative_in`] and, where the formulation carries the state as it is observed
+    /// (the spherical one), the flight conditions it computed on the way: identical to those
+    /// of [`Self::observe_in`] at the same `t_s` and `y`, so the propagation reuses the last
+    /// stage's (f at the step's end) instead of computing them again.
+    pub(crate) fn derivative_and_conditions(
+        &self,
+        f: Formulation,
+        cfg: &Configuration,
+        t_s: f64,
+        y: &StateVector,
+    ) -> (StateVector, Option<FlightConditions>) {
+        match f {
+            Formulation::Spherical => {
+                let (d, c) = self.spherical_derivative_and_conditions(cfg, t_s, y);
+                (d, Some(c))
+            }
+            _ => (self.derivative_in(f, cfg, t_s, y), None),
+        }
+    }
+
     fn spherical_derivative(&self, cfg: &Configuration, t_s: f64, y: &StateVector) -> StateVector {
+        self.spherical_derivative_and_conditions(cfg, t_s, y).0
+    }
+
+    // Inlined into both callers, so that the one that drops the conditions never copies them.
+    #[inline(always)]
+    fn spherical_derivative_and_conditions(
+        &self,
+        cfg: &Configuration,
+        t_s: f64,
+        y: &StateVector,
+    ) -> (StateVector, FlightConditions) {
         let s = SphericalState::from_vector(y);
         let (r, v) = (s.r_m, s.speed_m_s);
         let (sg, cg) = s.flight_path_rad.dsin_cos();
@@ -173,7 +223,7 @@ impl World {
             (n_side * inv_cg + v2_r * cg * ss * (sp * inv_cp) - g.north_m_s2 * ss * inv_cg) * inv_v
                 - 2.0 * w * ((sg * inv_cg) * cp * cs - sp)
                 + w2r * sp * cp * ss * inv_v * inv_cg;
-        StateVector::from([
+        let d = StateVector::from([
             v * sg,
             v * cg * ss * inv_r * inv_cp,
             v * cg * cs * inv_r,
@@ -182,7 +232,8 @@ impl World {
             psi_dot,
             -c.mass_flow_kg_s,
             c.heat_flux_w_m2,
-        ])
+        ]);
+        (d, c)
     }
 
     /// The state of a terminal-descent vector: sinking vertically at the terminal speed.

@@ -28,6 +28,35 @@ pub enum Method {
     },
 }
 
+impl Method {
+    /// The same method with relative tolerance `rtol` (RK4, which has none, unchanged).
+    pub fn with_rtol(self, rtol: f64) -> Self {
+        match self {
+            Self::DormandPrince { max_step_s, .. } => Self::DormandPrince { rtol, max_step_s },
+            Self::Rk4 { .. } => self,
+        }
+    }
+}
+
+/// The equations an integrator steps, dy/dt = f(t, y). Every closure `Fn(t, &y) -> dy/dt` is
+/// one; a caller that wants what the right-hand side computes at a step's end (the last stage
+/// of RK4 and of Dormand–Prince is f at the new state, first-same-as-last) implements
+/// [`RightHandSide::at_step_end`] to keep it.
+pub trait RightHandSide {
+    /// f(t_s, y) (units of y per second).
+    fn at(&self, t_s: f64, y: &StateVector) -> StateVector;
+    /// f at a step's end (t_s, y) = (t + h, y₁): the same value as [`RightHandSide::at`].
+    fn at_step_end(&self, t_s: f64, y: &StateVector) -> StateVector {
+        self.at(t_s, y)
+    }
+}
+
+impl<F: Fn(f64, &StateVector) -> StateVector> RightHandSide for F {
+    fn at(&self, t_s: f64, y: &StateVector) -> StateVector {
+        self(t_s, y)
+    }
+}
+
 /// Why an integration step could not be taken.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IntegrationError {
@@ -237,17 +266,23 @@ impl Integrator {
         self.f_next = None;
     }
 
-    fn eval<F: Fn(f64, &StateVector) -> StateVector>(
+    fn eval<F: RightHandSide + ?Sized>(&mut self, f: &F, t: f64, y: &StateVector) -> StateVector {
+        self.evaluations += 1;
+        f.at(t, y)
+    }
+
+    /// [`Self::eval`] at a step's end: the last stage, f(t + h, y₁).
+    fn eval_end<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
         y: &StateVector,
     ) -> StateVector {
         self.evaluations += 1;
-        f(t, y)
+        f.at_step_end(t, y)
     }
 
-    fn first_derivative<F: Fn(f64, &StateVector) -> StateVector>(
+    fn first_derivative<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
@@ -260,7 +295,7 @@ impl Integrator {
     }
 
     /// Takes one accepted step from (`t`, `y`), no longer than `h_max_s`.
-    pub fn step<F: Fn(f64, &StateVector) -> StateVector>(
+    pub fn step<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
@@ -275,7 +310,7 @@ impl Integrator {
             Method::Rk4 { step_s } => {
                 let h = step_s.min(h_max_s);
                 let y1 = self.rk4(f, t, y, &k1, h);
-                let f1 = self.eval(f, t + h, &y1);
+                let f1 = self.eval_end(f, t + h, &y1);
                 if !all_finite(&y1) || !all_finite(&f1) {
                     return Err(IntegrationError::NonFinite { t_s: t });
                 }
@@ -334,7 +369,7 @@ impl Integrator {
 
     /// The state after exactly `h` seconds from (`t`, `y`) by the method's formula, without
     /// error control (for landing on an event time inside an accepted step).
-    pub fn exact_step<F: Fn(f64, &StateVector) -> StateVector>(
+    pub fn exact_step<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
@@ -348,7 +383,7 @@ impl Integrator {
         }
     }
 
-    fn rk4<F: Fn(f64, &StateVector) -> StateVector>(
+    fn rk4<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
@@ -364,7 +399,7 @@ impl Integrator {
 
     /// The six further stages of one Dormand–Prince step: returns (y1, f(t+h, y1), scaled error
     /// norm, the fifth dense-output coefficient).
-    fn dopri_stages<F: Fn(f64, &StateVector) -> StateVector>(
+    fn dopri_stages<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,
@@ -387,7 +422,7 @@ impl Integrator {
             &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
         );
         let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-        let k7 = self.eval(f, t + h, &y1);
+        let k7 = self.eval_end(f, t + h, &y1);
         let e = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
         let mut sum = 0.0;
         for i in 0..STATE_DIM {
@@ -405,7 +440,7 @@ impl Integrator {
     }
 
     /// Starting step (Hairer et al., §II.4, "starting step size").
-    fn initial_step<F: Fn(f64, &StateVector) -> StateVector>(
+    fn initial_step<F: RightHandSide + ?Sized>(
         &mut self,
         f: &F,
         t: f64,

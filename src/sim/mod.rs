@@ -33,6 +33,7 @@ pub(crate) mod sampling;
 pub mod scenario;
 pub mod sequence;
 pub mod state;
+pub(crate) mod step_end;
 pub mod theory;
 pub mod trajectory;
 pub mod units;

@@ -24,15 +24,28 @@ pub(crate) const GAUSS3: [(f64, f64); 3] = [
 /// the jump would cost the quadrature its order (FIRE II's radiative load was off by 3e-4). The
 /// corner where the Earth relation's exponent reaches its cap splits the interval likewise.
 pub(crate) fn radiative_load_over(world: &World, seg: &Segment, a: f64, b: f64) -> f64 {
-    if b <= a {
+    if b <= a || world.planet.radiative_gas.is_none() {
         return 0.0;
     }
+    let at = |t: f64| speed_and_density_at(world, seg, t);
+    radiative_load_with_ends(world, seg, (a, at(a)), (b, at(b)))
+}
+
+/// [`radiative_load_over`] from `a` to `b` with the (speed, density) at both already known.
+fn radiative_load_with_ends(
+    world: &World,
+    seg: &Segment,
+    (a, mut ea): (f64, (f64, f64)),
+    (b, mut eb): (f64, (f64, f64)),
+) -> f64 {
     let Some(gas) = world.planet.radiative_gas else {
         return 0.0;
     };
+    if b <= a {
+        return 0.0;
+    }
     let at = |t: f64| speed_and_density_at(world, seg, t);
     let v_min = tauber_sutton_min_speed_m_s(gas);
-    let (mut ea, mut eb) = (at(a), at(b));
     let (a, b) = match (ea.0 >= v_min, eb.0 >= v_min) {
         (false, false) => return 0.0,
         (true, true) => (a, b),
@@ -123,7 +136,14 @@ pub(crate) fn step_radiative_load(world: &World, seg: &Segment, a: &Sample, b: &
     if world.planet.radiative_gas.is_none() || no_radiation_between(world, a, b) {
         0.0
     } else {
-        radiative_load_over(world, seg, a.t_s, b.t_s)
+        // The samples at the step's ends carry the speed and density there (the continuous
+        // output's own values, to rounding): two observations fewer per step.
+        radiative_load_with_ends(
+            world,
+            seg,
+            (a.t_s, (a.speed_m_s, a.density_kg_m3)),
+            (b.t_s, (b.speed_m_s, b.density_kg_m3)),
+        )
     }
 }
 
@@ -148,7 +168,7 @@ pub(crate) enum PeakOf {
 }
 
 impl PeakOf {
-    /// Every quantity whose peak the summary reports.
+    /// Every quantity whose peak the summary reports (in the order of their indices).
     pub(crate) const ALL: [Self; 6] = [
         Self::Deceleration,
         Self::HeatFlux,
@@ -187,17 +207,50 @@ impl PeakOf {
     }
 }
 
-/// The largest value of `q` over the run, located on the continuous output around the largest
-/// sample (a root of dq/dt found by Brent's maximisation), with the time, altitude and speed.
-pub(crate) fn locate_peak(traj: &Trajectory, q: PeakOf) -> Peak {
+/// The summary's peaks of a finished run, each located around its largest sample
+/// (`peak_samples`, indexed like [`PeakOf::ALL`]); DKR on Earth only, the radiative and total
+/// peaks where the planet has a radiative relation (the total is the convective one without).
+pub(crate) fn locate_peaks(traj: &mut Trajectory, peak_samples: &[usize; PeakOf::ALL.len()]) {
+    let world = &traj.world;
+    let peak = |q: PeakOf| locate_peak(traj, q, peak_samples[q as usize]);
+    let deceleration = peak(PeakOf::Deceleration);
+    let heat_flux = peak(PeakOf::HeatFlux);
+    let dynamic_pressure = peak(PeakOf::DynamicPressure);
+    let dkr = (world.planet.id == "earth").then(|| peak(PeakOf::HeatFluxDkr));
+    let radiative = world
+        .planet
+        .radiative_gas
+        .is_some()
+        .then(|| (peak(PeakOf::RadiativeHeatFlux), peak(PeakOf::TotalHeatFlux)));
+    traj.summary.peak_deceleration = deceleration;
+    traj.summary.peak_heat_flux = heat_flux;
+    traj.summary.peak_dynamic_pressure = dynamic_pressure;
+    if let Some(d) = dkr {
+        traj.summary.peak_heat_flux_dkr = d;
+    }
+    if let Some((rad, total)) = radiative {
+        traj.summary.peak_radiative_heat_flux = rad;
+        traj.summary.peak_total_heat_flux = total;
+    } else {
+        traj.summary.peak_total_heat_flux = traj.summary.peak_heat_flux;
+    }
+}
+
+/// The largest value of `q` over the run, located on the continuous output around its largest
+/// sample, number `k` (the first on ties; the record keeps it as the run goes): a root of
+/// dq/dt found by Brent's maximisation, with the time, altitude and speed.
+pub(crate) fn locate_peak(traj: &Trajectory, q: PeakOf, k: usize) -> Peak {
     let s = &traj.samples;
-    let (k, _) = s
-        .iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |(bk, bv), (i, x)| {
-            let v = q.of_sample(x);
-            if v > bv { (i, v) } else { (bk, bv) }
-        });
+    debug_assert_eq!(
+        k,
+        s.iter()
+            .enumerate()
+            .fold((0, f64::NEG_INFINITY), |(bk, bv), (i, x)| {
+                let v = q.of_sample(x);
+                if v > bv { (i, v) } else { (bk, bv) }
+            })
+            .0
+    );
     let at_sample = |x: &Sample| Peak {
         value: q.of_sample(x),
         t_s: x.t_s,
@@ -220,17 +273,31 @@ pub(crate) fn locate_peak(traj: &Trajectory, q: PeakOf) -> Peak {
     let tm = find_max(value, a, b, tol);
     // A peak at an event (an engine lit, a gate of the guidance) is a corner at the start of a
     // segment, where the search converges only to within its tolerance of it: the segment
-    // starts in the bracket are candidates too, observed on their own side.
+    // starts in the bracket are candidates too, observed on their own side. A start that
+    // goes on from the last segment's end in the same state and equations is its sample,
+    // already compared below, and is skipped.
     let starts = traj
         .segments
-        .iter()
-        .map(|seg| seg.step.t0_s)
-        .filter(|&t| t > a && t < b);
-    let best = std::iter::once(tm)
-        .chain(starts)
-        .filter_map(|t| traj.observation_at(t))
-        .map(|o| (q.of_observation(&traj.world, &o), o))
-        .max_by(|x, y| x.0.total_cmp(&y.0));
+        .windows(2)
+        .filter(|w| w[1].step.t0_s > a && w[1].step.t0_s < b)
+        .filter(|w| {
+            w[1].step.y0 != w[0].step.y1
+                || w[1].config != w[0].config
+                || w[1].formulation != w[0].formulation
+        })
+        .map(|w| w[1].step.t0_s);
+    // A loop rather than `max_by`: its fold would carry the ~0.3 kB best observation through
+    // every segment the filters pass over.
+    let mut best: Option<(f64, Observation)> = None;
+    for t in std::iter::once(tm).chain(starts) {
+        if let Some(o) = traj.observation_at(t) {
+            let v = q.of_observation(&traj.world, &o);
+            // The last of equal values, as `max_by` keeps.
+            if best.as_ref().is_none_or(|(bv, _)| v.total_cmp(bv).is_ge()) {
+                best = Some((v, o));
+            }
+        }
+    }
     match best {
         Some((v, o)) if v >= q.of_sample(&s[k]) => Peak {
             value: v,

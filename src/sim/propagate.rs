@@ -5,7 +5,7 @@ use super::breakpoints::{kink_step_cap_s, schedule_step_cap_s};
 use super::descent::{Configuration, EngineStatus};
 use super::dynamics::{Formulation, Observation};
 use super::integrate::{Integrator, Method, Step};
-use super::output::{PeakOf, flat_peak, locate_peak};
+use super::output::{flat_peak, locate_peaks};
 use super::record::Record;
 use super::roots::find_root;
 use super::sampling::sample_of;
@@ -13,6 +13,7 @@ use super::sequence::{
     Action, EventSpec, SINGULARITY_COS, apply, due_now, fixed_specs, sequence_specs,
 };
 use super::state::{SphericalState, StateVector};
+use super::step_end::KeepingStepEnd;
 use super::trajectory::{Event, EventKind, Sample, StopReason, Summary, Trajectory};
 use super::world::World;
 use crate::sim::math::DetMath;
@@ -172,7 +173,12 @@ pub fn propagate(
             g_prev = run.values(&obs);
         }
         let (form, cfg) = (run.form, run.cfg);
-        let rhs = |tt: f64, yy: &StateVector| world.derivative_in(form, &cfg, tt, yy);
+        let rhs = KeepingStepEnd {
+            world,
+            form,
+            cfg: &cfg,
+            end: std::cell::Cell::new(None),
+        };
         let h_max = (stop.time_s - run.t)
             .min(kink_step_cap_s(world, form, &obs, &run.ig))
             .min(schedule_step_cap_s(world, run.t, &run.ig));
@@ -180,7 +186,7 @@ pub fn propagate(
             Ok(s) => s,
             Err(e) => break StopReason::IntegrationFailure(e.to_string()),
         };
-        let obs1 = world.observe_in(form, &cfg, step.t1_s(), &step.y1);
+        let obs1 = rhs.observation_at_end(&step);
         run.values_into(&obs1, &mut g1);
 
         // Every crossing in this step, located on the continuous output, earliest first.
@@ -254,6 +260,7 @@ pub fn propagate(
     };
     run.report_unfired(record.last());
     let steps = record.steps();
+    let peak_samples = record.peak_samples();
     let Record {
         segments, samples, ..
     } = record;
@@ -279,18 +286,7 @@ pub fn propagate(
         evaluations: run.ig.evaluations,
         steps,
     };
-    traj.summary.peak_deceleration = locate_peak(&traj, PeakOf::Deceleration);
-    traj.summary.peak_heat_flux = locate_peak(&traj, PeakOf::HeatFlux);
-    traj.summary.peak_dynamic_pressure = locate_peak(&traj, PeakOf::DynamicPressure);
-    if world.planet.id == "earth" {
-        traj.summary.peak_heat_flux_dkr = locate_peak(&traj, PeakOf::HeatFluxDkr);
-    }
-    if world.planet.radiative_gas.is_some() {
-        traj.summary.peak_radiative_heat_flux = locate_peak(&traj, PeakOf::RadiativeHeatFlux);
-        traj.summary.peak_total_heat_flux = locate_peak(&traj, PeakOf::TotalHeatFlux);
-    } else {
-        traj.summary.peak_total_heat_flux = traj.summary.peak_heat_flux;
-    }
+    locate_peaks(&mut traj, &peak_samples);
     traj
 }
 

@@ -64,6 +64,11 @@ impl Record {
         self.steps
     }
 
+    /// The index of the largest sample of each [`PeakOf::ALL`] quantity (the first, on ties).
+    pub fn peak_samples(&self) -> [usize; PeakOf::ALL.len()] {
+        self.peaks
+    }
+
     /// The last sample.
     pub fn last(&self) -> &Sample {
         self.samples
