@@ -5,14 +5,11 @@
 //! total and DKR heat-flux peaks, peak dynamic pressure, convective and total heat loads
 //! (`-` where the preset has none).
 
-use edla::sim::integrate::Method;
 use edla::sim::trajectory::Summary;
 
 fn with_rtol(sc: &edla::sim::Scenario, rtol: f64) -> edla::sim::Scenario {
     let mut t = sc.clone();
-    if let Method::DormandPrince { max_step_s, .. } = sc.method {
-        t.method = Method::DormandPrince { rtol, max_step_s };
-    }
+    t.method = sc.method.with_rtol(rtol);
     t
 }
 

@@ -13,7 +13,7 @@ cargo build -q --release --example propagate_loop
 bin="${CARGO_TARGET_DIR:-target}/release/examples/propagate_loop"
 count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$preset" "$1" 2>&1 \
-    | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p; s/.*refs: *\([0-9,]*\).*/\1/p' | tr -d , | head -1
+    | sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,
 }
 one=$(count 1)
 many=$(count "$n")

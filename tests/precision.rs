@@ -17,12 +17,7 @@ const HEAT_LOAD_RTOL: f64 = 1e-4;
 
 fn tightened(sc: &edla::sim::Scenario) -> edla::sim::Scenario {
     let mut t = sc.clone();
-    if let Method::DormandPrince { max_step_s, .. } = sc.method {
-        t.method = Method::DormandPrince {
-            rtol: 1e-11,
-            max_step_s,
-        };
-    }
+    t.method = sc.method.with_rtol(1e-11);
     t
 }
 

@@ -341,10 +341,8 @@ impl AppState {
                 sc.stop.max_steps = file_max_steps.min(APP_MAX_STEPS);
                 let coarse = dragging && self.last_update_ms > FRAME_BUDGET_MS && !self.coarse;
                 if coarse || (dragging && self.coarse) {
-                    if let crate::sim::integrate::Method::DormandPrince { rtol, .. } =
-                        &mut sc.method
-                    {
-                        *rtol = rtol.max(COARSE_RTOL);
+                    if let crate::sim::integrate::Method::DormandPrince { rtol, .. } = sc.method {
+                        sc.method = sc.method.with_rtol(rtol.max(COARSE_RTOL));
                     }
                     self.coarse = true;
                 } else {

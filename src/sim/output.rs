@@ -3,7 +3,8 @@
 
 use super::dynamics::Formulation;
 use super::dynamics::Observation;
-use super::heating::{tauber_sutton_cap_margin, tauber_sutton_min_speed_m_s};
+use super::heating::{RadiativeGas, tauber_sutton_cap_margin, tauber_sutton_min_speed_m_s};
+use super::record::joinable;
 use super::roots::{find_max, find_root};
 use super::sampling::sample_of;
 use super::state::SphericalState;
@@ -24,26 +25,25 @@ pub(crate) const GAUSS3: [(f64, f64); 3] = [
 /// the jump would cost the quadrature its order (FIRE II's radiative load was off by 3e-4). The
 /// corner where the Earth relation's exponent reaches its cap splits the interval likewise.
 pub(crate) fn radiative_load_over(world: &World, seg: &Segment, a: f64, b: f64) -> f64 {
-    if b <= a || world.planet.radiative_gas.is_none() {
-        return 0.0;
-    }
-    let at = |t: f64| speed_and_density_at(world, seg, t);
-    radiative_load_with_ends(world, seg, (a, at(a)), (b, at(b)))
-}
-
-/// [`radiative_load_over`] from `a` to `b` with the (speed, density) at both already known.
-fn radiative_load_with_ends(
-    world: &World,
-    seg: &Segment,
-    (a, mut ea): (f64, (f64, f64)),
-    (b, mut eb): (f64, (f64, f64)),
-) -> f64 {
     let Some(gas) = world.planet.radiative_gas else {
         return 0.0;
     };
     if b <= a {
         return 0.0;
     }
+    let at = |t: f64| speed_and_density_at(world, seg, t);
+    radiative_load_with_ends(world, gas, seg, (a, at(a)), (b, at(b)))
+}
+
+/// [`radiative_load_over`] by the relation of `gas` from `a` to `b` (a < b), with the (speed,
+/// density) at both already known.
+fn radiative_load_with_ends(
+    world: &World,
+    gas: RadiativeGas,
+    seg: &Segment,
+    (a, mut ea): (f64, (f64, f64)),
+    (b, mut eb): (f64, (f64, f64)),
+) -> f64 {
     let at = |t: f64| speed_and_density_at(world, seg, t);
     let v_min = tauber_sutton_min_speed_m_s(gas);
     let (a, b) = match (ea.0 >= v_min, eb.0 >= v_min) {
@@ -133,17 +133,19 @@ pub(crate) fn no_radiation_between(world: &World, a: &Sample, b: &Sample) -> boo
 /// The radiative heat load (J/m²) of one step, from sample `a` at its start to `b` at its end,
 /// on its continuous output (zero without a radiative relation, or where none is possible).
 pub(crate) fn step_radiative_load(world: &World, seg: &Segment, a: &Sample, b: &Sample) -> f64 {
-    if world.planet.radiative_gas.is_none() || no_radiation_between(world, a, b) {
-        0.0
-    } else {
+    match world.planet.radiative_gas {
         // The samples at the step's ends carry the speed and density there (the continuous
         // output's own values, to rounding): two observations fewer per step.
-        radiative_load_with_ends(
-            world,
-            seg,
-            (a.t_s, (a.speed_m_s, a.density_kg_m3)),
-            (b.t_s, (b.speed_m_s, b.density_kg_m3)),
-        )
+        Some(gas) if b.t_s > a.t_s && !no_radiation_between(world, a, b) => {
+            radiative_load_with_ends(
+                world,
+                gas,
+                seg,
+                (a.t_s, (a.speed_m_s, a.density_kg_m3)),
+                (b.t_s, (b.speed_m_s, b.density_kg_m3)),
+            )
+        }
+        _ => 0.0,
     }
 }
 
@@ -167,6 +169,15 @@ pub(crate) enum PeakOf {
     TotalHeatFlux,
 }
 
+// `PeakOf::index` is the declaration order: `ALL` must list the quantities in it.
+const _: () = {
+    let mut i = 0;
+    while i < PeakOf::ALL.len() {
+        assert!(PeakOf::ALL[i].index() == i);
+        i += 1;
+    }
+};
+
 impl PeakOf {
     /// Every quantity whose peak the summary reports (in the order of their indices).
     pub(crate) const ALL: [Self; 6] = [
@@ -177,6 +188,11 @@ impl PeakOf {
         Self::RadiativeHeatFlux,
         Self::TotalHeatFlux,
     ];
+
+    /// Its position in [`Self::ALL`] (the record's and [`locate_peaks`]' index).
+    pub(crate) const fn index(self) -> usize {
+        self as usize
+    }
 
     /// The quantity of a stored sample.
     pub(crate) fn of_sample(self, s: &Sample) -> f64 {
@@ -212,7 +228,7 @@ impl PeakOf {
 /// peaks where the planet has a radiative relation (the total is the convective one without).
 pub(crate) fn locate_peaks(traj: &mut Trajectory, peak_samples: &[usize; PeakOf::ALL.len()]) {
     let world = &traj.world;
-    let peak = |q: PeakOf| locate_peak(traj, q, peak_samples[q as usize]);
+    let peak = |q: PeakOf| locate_peak(traj, q, peak_samples[q.index()]);
     let deceleration = peak(PeakOf::Deceleration);
     let heat_flux = peak(PeakOf::HeatFlux);
     let dynamic_pressure = peak(PeakOf::DynamicPressure);
@@ -280,11 +296,7 @@ pub(crate) fn locate_peak(traj: &Trajectory, q: PeakOf, k: usize) -> Peak {
         .segments
         .windows(2)
         .filter(|w| w[1].step.t0_s > a && w[1].step.t0_s < b)
-        .filter(|w| {
-            w[1].step.y0 != w[0].step.y1
-                || w[1].config != w[0].config
-                || w[1].formulation != w[0].formulation
-        })
+        .filter(|w| !joinable(&w[0], &w[1]))
         .map(|w| w[1].step.t0_s);
     // A loop rather than `max_by`: its fold would carry the ~0.3 kB best observation through
     // every segment the filters pass over.

@@ -173,12 +173,7 @@ pub fn propagate(
             g_prev = run.values(&obs);
         }
         let (form, cfg) = (run.form, run.cfg);
-        let rhs = KeepingStepEnd {
-            world,
-            form,
-            cfg: &cfg,
-            end: std::cell::Cell::new(None),
-        };
+        let rhs = KeepingStepEnd::new(world, form, &cfg);
         let h_max = (stop.time_s - run.t)
             .min(kink_step_cap_s(world, form, &obs, &run.ig))
             .min(schedule_step_cap_s(world, run.t, &run.ig));

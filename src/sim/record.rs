@@ -206,7 +206,7 @@ impl Record {
 /// Whether two consecutive segments can be joined: the same formulation and configuration, and
 /// the second starting in the state the first ends in (not across an action, which changes
 /// the state, the equations or both).
-fn joinable(a: &Segment, b: &Segment) -> bool {
+pub(crate) fn joinable(a: &Segment, b: &Segment) -> bool {
     a.formulation == b.formulation
         && a.config == b.config
         && a.step.y1 == b.step.y0

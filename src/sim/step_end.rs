@@ -15,14 +15,11 @@ use super::world::World;
 /// of the last step end they were evaluated at: the observation there then needs no second
 /// evaluation of the forces (first-same-as-last).
 pub(crate) struct KeepingStepEnd<'a> {
-    /// The planet, vehicle and models.
-    pub world: &'a World,
-    /// The formulation of the equations.
-    pub form: Formulation,
-    /// The descent and ascent configuration.
-    pub cfg: &'a Configuration,
+    world: &'a World,
+    form: Formulation,
+    cfg: &'a Configuration,
     /// The kept (t, y, conditions) of the last step end, if the formulation gives them.
-    pub end: std::cell::Cell<Option<(f64, StateVector, FlightConditions)>>,
+    end: std::cell::Cell<Option<(f64, StateVector, FlightConditions)>>,
 }
 
 impl RightHandSide for KeepingStepEnd<'_> {
@@ -39,7 +36,17 @@ impl RightHandSide for KeepingStepEnd<'_> {
     }
 }
 
-impl KeepingStepEnd<'_> {
+impl<'a> KeepingStepEnd<'a> {
+    /// The equations of `world` in formulation `form` and configuration `cfg`, nothing kept yet.
+    pub(crate) fn new(world: &'a World, form: Formulation, cfg: &'a Configuration) -> Self {
+        Self {
+            world,
+            form,
+            cfg,
+            end: std::cell::Cell::new(None),
+        }
+    }
+
     /// The observation at the end of `step`, from the kept conditions where they are that
     /// state's.
     pub(crate) fn observation_at_end(&self, step: &Step) -> Observation {
@@ -66,12 +73,7 @@ mod tests {
     fn the_kept_observation_is_the_fresh_one() {
         let sc = crate::sim::preset("fire-ii").unwrap().scenario();
         let cfg = Configuration::default();
-        let rhs = KeepingStepEnd {
-            world: &sc.world,
-            form: Formulation::Spherical,
-            cfg: &cfg,
-            end: std::cell::Cell::new(None),
-        };
+        let rhs = KeepingStepEnd::new(&sc.world, Formulation::Spherical, &cfg);
         let mut ig = Integrator::new(sc.method, StateVector::repeat(1.0));
         let (mut t, mut y) = (0.0, sc.start.to_vector());
         for _ in 0..20 {
