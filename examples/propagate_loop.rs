@@ -1,13 +1,20 @@
 //! Flies a preset many times, for profiling the core (e.g. under `valgrind --tool=callgrind`):
-//! `cargo run --release --example propagate_loop -- fire-ii 200`.
+//! `cargo run --release --example propagate_loop -- fire-ii 200`. `RTOL=1e-6` flies it at
+//! that relative tolerance instead of the preset's (what a looser tolerance would save).
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let id = args.get(1).map_or("fire-ii", String::as_str);
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
-    let sc = edla::sim::preset(id)
+    let mut sc = edla::sim::preset(id)
         .unwrap_or_else(|| panic!("unknown preset {id}"))
         .scenario();
+    if let Ok(text) = std::env::var("RTOL") {
+        match text.parse::<f64>() {
+            Ok(rtol) if rtol > 0.0 && rtol < 1.0 => sc.method = sc.method.with_rtol(rtol),
+            _ => panic!("RTOL = {text:?}: must be a number in (0, 1)"),
+        }
+    }
     let mut steps = 0;
     for _ in 0..n {
         steps += std::hint::black_box(sc.run()).segments.len();

@@ -3,7 +3,8 @@
 # core's cost that does not move with the machine's load (criterion's medians on a shared
 # 2-core VM vary by ±25 % from one run to the next). The one-time costs (table builds, the
 # preset's parsing) cancel: the count is (I(N) − I(1)) / (N − 1).
-# Usage: scripts/instructions.sh [PRESET] [N]   (default fire-ii 21; needs valgrind)
+# Usage: [RTOL=x] scripts/instructions.sh [PRESET] [N]   (default fire-ii 21, the preset's
+# tolerance; needs valgrind)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-fire-ii}"
