@@ -10,9 +10,13 @@ fn main() {
         .unwrap_or_else(|| panic!("unknown preset {id}"))
         .scenario();
     if let Ok(text) = std::env::var("RTOL") {
+        if matches!(sc.method, edla::sim::integrate::Method::Rk4 { .. }) {
+            panic!("RTOL: preset {id} integrates with a fixed step, which has no tolerance");
+        }
+        let [lo, hi] = edla::sim::scenario::RTOL_RANGE;
         match text.parse::<f64>() {
-            Ok(rtol) if rtol > 0.0 && rtol < 1.0 => sc.method = sc.method.with_rtol(rtol),
-            _ => panic!("RTOL = {text:?}: must be a number in (0, 1)"),
+            Ok(rtol) if (lo..=hi).contains(&rtol) => sc.method = sc.method.with_rtol(rtol),
+            _ => panic!("RTOL = {text:?}: must be a number in [{lo:e}, {hi:e}]"),
         }
     }
     let mut steps = 0;

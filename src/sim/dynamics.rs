@@ -87,15 +87,14 @@ pub struct Observation {
 }
 
 impl Observation {
-    /// The observation of a spherical-form state `y` at `t_s` whose flight conditions are
-    /// already known (from [`World::derivative_and_conditions`] at the same `t_s` and `y`).
-    pub(crate) fn of_spherical(
+    /// The observation at `t_s` of the planet-relative `state` with its flight `conditions`
+    /// (the altitude above `world`'s sphere derived from the radius).
+    pub(crate) fn new(
         world: &World,
         t_s: f64,
-        y: &StateVector,
+        state: SphericalState,
         conditions: FlightConditions,
     ) -> Self {
-        let state = SphericalState::from_vector(y);
         Self {
             t_s,
             alt_m: state.r_m - world.planet.radius_m,
@@ -152,18 +151,12 @@ impl World {
             Formulation::Cartesian => SphericalState::from_cartesian(y, t_s, self.omega_rad_s()),
             Formulation::Terminal { .. } => self.terminal_state(cfg, t_s, y),
         };
-        let alt_m = state.r_m - self.planet.radius_m;
         let k = self.kinematics(t_s, &state, state.flight_path_rad.dsin());
         let mut conditions = self.conditions(cfg, &k);
         if matches!(f, Formulation::Spherical | Formulation::Cartesian) {
             self.steer_yaw(cfg, &state, &mut conditions);
         }
-        Observation {
-            t_s,
-            state,
-            alt_m,
-            conditions,
-        }
+        Observation::new(self, t_s, state, conditions)
     }
 
     /// [`Self::derivative_in`] and, where the formulation carries the state as it is observed

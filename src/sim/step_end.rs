@@ -8,7 +8,7 @@ use super::descent::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::forces::FlightConditions;
 use super::integrate::{RightHandSide, Step};
-use super::state::StateVector;
+use super::state::{SphericalState, StateVector};
 use super::world::World;
 
 /// The equations of motion in one formulation and configuration, keeping the flight conditions
@@ -53,7 +53,7 @@ impl<'a> KeepingStepEnd<'a> {
         let (t1, y1) = (step.t1_s(), step.y1);
         match self.end.get() {
             Some((t, y, c)) if t == t1 && y == y1 => {
-                let o = Observation::of_spherical(self.world, t, &y, c);
+                let o = Observation::new(self.world, t, SphericalState::from_vector(&y), c);
                 debug_assert_eq!(o, self.world.observe_in(self.form, self.cfg, t, &y));
                 o
             }

@@ -128,6 +128,10 @@ pub(super) fn schedule(
 /// speed's error 24 times (3e-5 off at 5e-8, 2e-6 at 4e-8).
 pub const DEFAULT_RTOL: f64 = 4e-8;
 
+/// The relative tolerances a scenario may ask of DOPRI5, [min, max]: below 1e-14 the error
+/// estimate is rounding noise in f64; above 1e-2 the peaks are off by percent.
+pub const RTOL_RANGE: [f64; 2] = [1e-14, 1e-2];
+
 /// Default heat-shield emissivity ε: 0.85, typical of ablators and of the Shuttle's tile
 /// coating (ε ≈ 0.85–0.9).
 pub const DEFAULT_EMISSIVITY: f64 = 0.85;

@@ -13,7 +13,9 @@ mod presets;
 mod validate;
 mod vehicle_air;
 
-pub use checks::{DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES, check_scenario_size};
+pub use checks::{
+    DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES, RTOL_RANGE, check_scenario_size,
+};
 pub use file::{
     AtmosphereFile, DescentEngineFile, DispersionsFile, GuidanceFile, IntegratorFile,
     ParachuteFile, ScenarioFile, SpreadFile, StageFile, StartFile, StopFile, VehicleFile,

@@ -1,7 +1,7 @@
 //! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
 //! integrator (the atmosphere and vehicle blocks are in `vehicle_air.rs`).
 
-use super::checks::{DEFAULT_RTOL, choice, limits, ranged, required};
+use super::checks::{DEFAULT_RTOL, RTOL_RANGE, choice, limits, ranged, required};
 use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};
 use crate::sim::gravity::GravityModel;
 use crate::sim::integrate::Method;
@@ -308,9 +308,9 @@ impl ScenarioFile {
                 rtol: ranged(
                     "integrator.rtol",
                     i.rtol.unwrap_or(DEFAULT_RTOL),
-                    1e-14,
+                    RTOL_RANGE[0],
                     false,
-                    1e-2,
+                    RTOL_RANGE[1],
                     "",
                 )?,
                 max_step_s: ranged(
