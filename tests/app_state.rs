@@ -127,9 +127,9 @@ fn ascent_sliders_change_payload_thrust_and_kick() {
     );
 }
 
-/// The app's Monte Carlo flies a slice of runs per frame and gets the command line's runs
-/// (the same streams), shows the Monte Carlo figure when done, travels in the address as
-/// `mc=N`, and a moved slider goes back to the single run.
+/// The app's Monte Carlo flies runs in slices (per frame in the window, between frames in the
+/// page) and gets the command line's runs (the same streams), shows the Monte Carlo figure when
+/// done, travels in the address as `mc=N`, and a moved slider goes back to the single run.
 #[test]
 fn monte_carlo_in_slices_matches_the_command_line() {
     use edla::render::plots::PlotKind;
@@ -158,4 +158,46 @@ fn monte_carlo_in_slices_matches_the_command_line() {
         "{:?}",
         bad.notices
     );
+}
+
+/// The page's Monte Carlo pacing: after a frame, the runs fly as long as that frame took to
+/// draw (at least 100 ms, at most 0.5 s) before the next progress frame is asked for, so a slow
+/// rasterizer gets half the time and not all of it; a pause with no frame drawn (input, a
+/// timer) changes nothing.
+#[test]
+fn monte_carlo_between_frames_asks_for_a_frame_when_the_runs_have_had_as_long() {
+    use edla::app::montecarlo::{BetweenFrames, PROGRESS_MAX_MS, PROGRESS_MIN_MS};
+    // Slices of 20 ms until a frame is asked for, after a frame that took `frame_ms`.
+    let slices_until_frame = |frame_ms: f64, pause_without_frame_ms: f64| {
+        let mut p = BetweenFrames::default();
+        let mut n = 1;
+        let mut asked = p.after_slice(true, frame_ms, 20.0);
+        while !asked {
+            asked = p.after_slice(false, pause_without_frame_ms, 20.0);
+            n += 1;
+            assert!(n < 1000, "never asks for a frame");
+        }
+        n
+    };
+    assert_eq!(
+        slices_until_frame(10.0, 0.0),
+        (PROGRESS_MIN_MS / 20.0) as usize
+    );
+    assert_eq!(slices_until_frame(500.0, 0.0), 25);
+    assert_eq!(
+        slices_until_frame(5000.0, 0.0),
+        (PROGRESS_MAX_MS / 20.0) as usize
+    );
+    assert_eq!(
+        slices_until_frame(500.0, 300.0),
+        25,
+        "a pause without a frame"
+    );
+    // After asking, the count starts again: the next frame is due after as many slices.
+    let mut p = BetweenFrames::default();
+    let asks: Vec<bool> = (0..12)
+        .map(|i| p.after_slice(i == 0, 100.0, 20.0))
+        .collect();
+    assert_eq!(asks.iter().filter(|a| **a).count(), 2, "{asks:?}");
+    assert!(asks[4] && asks[9], "{asks:?}");
 }

@@ -1,6 +1,6 @@
 //! The Monte Carlo in the app: the current scenario flown many times with its inputs dispersed,
-//! a slice of runs per frame (so the window and the page keep answering), with progress and a
-//! cancel; when every run is in, the figure shows the footprint, the histograms and the runs
+//! a slice of runs per frame in the window, slices between frames in the page
+//! ([`BetweenFrames`]), so both keep answering, with progress and a cancel; when every run is in, the figure shows the footprint, the histograms and the runs
 //! faint behind the nominal one.
 
 use egui::RichText;
@@ -26,6 +26,46 @@ pub const MAX_SLICE_MS: f64 = 40.0;
 /// finishes in seconds.
 pub fn slice_ms(dt_s: f64) -> f64 {
     (500.0 * dt_s).clamp(SLICE_MS, MAX_SLICE_MS)
+}
+
+/// Longest slice (ms) of runs flown between frames (the browser): input waits at most this long.
+pub const BETWEEN_FRAMES_SLICE_MS: f64 = 20.0;
+/// Least time (ms) the runs fly between two progress frames.
+pub const PROGRESS_MIN_MS: f64 = 100.0;
+/// Most time (ms) the runs fly between two progress frames, however long a frame takes.
+pub const PROGRESS_MAX_MS: f64 = 500.0;
+
+/// Paces a Monte Carlo flown between frames, as the page does: the runs go in slices of
+/// [`BETWEEN_FRAMES_SLICE_MS`] from the page's task queue, so a click or a key waits one slice
+/// at most, and a frame showing the progress is asked for only once the runs have flown as long
+/// as the last frame took to draw (from [`PROGRESS_MIN_MS`] to [`PROGRESS_MAX_MS`]). Where
+/// drawing is slow (a software rasterizer takes ~0.5 s for a frame with the globe), the runs
+/// still get half the time instead of a slice per frame; where it is fast, progress is drawn
+/// ten times a second.
+#[derive(Debug, Default, Clone, Copy, PartialEq)]
+pub struct BetweenFrames {
+    flown_since_frame_ms: f64,
+    frame_ms: f64,
+}
+
+impl BetweenFrames {
+    /// After a slice that flew for `slice_ms`, which started `pause_ms` after the previous one
+    /// ended (`frame_drawn`: a frame was drawn in that pause, so the pause is its cost).
+    /// Returns whether to ask for a frame now.
+    pub fn after_slice(&mut self, frame_drawn: bool, pause_ms: f64, slice_ms: f64) -> bool {
+        if frame_drawn {
+            self.frame_ms = pause_ms.max(0.0);
+            self.flown_since_frame_ms = 0.0;
+        }
+        self.flown_since_frame_ms += slice_ms.max(0.0);
+        let due = self.frame_ms.clamp(PROGRESS_MIN_MS, PROGRESS_MAX_MS);
+        if self.flown_since_frame_ms >= due {
+            self.flown_since_frame_ms = 0.0;
+            true
+        } else {
+            false
+        }
+    }
 }
 
 /// A Monte Carlo in progress or done.

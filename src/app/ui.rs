@@ -45,6 +45,11 @@ pub trait Platform {
     /// [`Platform::take_import`]).
     #[cfg(target_arch = "wasm32")]
     fn accept_dropped(&mut self, _name: String, _file: egui::DroppedFileHandle) {}
+    /// Whether the platform flies a Monte Carlo between frames itself (the page, paced by
+    /// [`super::montecarlo::BetweenFrames`]); otherwise the app flies a slice in each frame.
+    fn flies_monte_carlo_between_frames(&self) -> bool {
+        false
+    }
 }
 
 /// Transient UI state (not part of the shareable scenario).
@@ -85,7 +90,8 @@ pub fn app_ui(
     let theme = Theme::new(st.theme);
     ui.ctx().set_visuals(theme.visuals());
     st.advance(dt_s);
-    if st.playing || st.step_monte_carlo(super::montecarlo::slice_ms(dt_s)) {
+    let in_frame = !platform.flies_monte_carlo_between_frames();
+    if st.playing || (in_frame && st.step_monte_carlo(super::montecarlo::slice_ms(dt_s))) {
         ui.ctx().request_repaint();
     }
     handle_imports(ui, st, us, platform);

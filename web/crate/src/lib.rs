@@ -11,6 +11,7 @@
 #![cfg(target_arch = "wasm32")]
 
 mod imagery;
+mod montecarlo;
 
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -46,6 +47,10 @@ fn repaint() {
 }
 
 impl Platform for WebPlatform {
+    fn flies_monte_carlo_between_frames(&self) -> bool {
+        true
+    }
+
     fn save(&mut self, name: &str, bytes: &[u8], mime: &str, lang: Lang) -> String {
         let download = || -> Result<(), JsValue> {
             let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
@@ -246,6 +251,7 @@ impl eframe::App for WebApp {
             &JsValue::from_f64(self.inner.frames as f64),
         );
         set_prop("__edla_frame_ms", &JsValue::from_f64(t1 - t0));
+        montecarlo::after_frame(self);
     }
 
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
@@ -410,9 +416,10 @@ pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
 }
 
 /// `{"frames": …, "last_update_ms": …, "frame_cpu_ms": …, "peak_g": …, "mc_done": …,
-/// "mc_total": …, "planet": …, "imagery": "pending" | "ready" | "failed" | "none", "eye": [x, y,
-/// z]}`: counters for the test harness (`eye`: the globe camera's eye, planet radii from the
-/// centre).
+/// "mc_total": …, "mc_slice_max_ms": …, "planet": …, "imagery": "pending" | "ready" | "failed" |
+/// "none", "eye": [x, y, z]}`: counters for the test harness (`mc_slice_max_ms`: the longest
+/// slice of Monte Carlo runs flown between frames; `eye`: the globe camera's eye, planet radii
+/// from the centre).
 #[wasm_bindgen]
 pub fn metrics() -> Result<String, JsValue> {
     let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
@@ -432,13 +439,14 @@ pub fn metrics() -> Result<String, JsValue> {
     };
     let eye = app.inner.state.figure.camera.eye();
     Ok(format!(
-        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
+        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"mc_slice_max_ms\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
         app.inner.frames,
         app.last_update_ms,
         app.inner.frame_cpu_ms,
         app.inner.state.current.summary.peak_deceleration.value,
         mc_done,
         mc_total,
+        montecarlo::longest_slice_ms(),
         eye.x,
         eye.y,
         eye.z
