@@ -178,7 +178,7 @@ fn snapshot_montecarlo_figure() {
 /// The Monte Carlo's globe is zoomed to the landing area: every end point and the ellipse
 /// project inside a square view and visible, spanning at least a third of it (the framing fills
 /// 60 % of the half-height with the area's extent), where the whole-flight framing shows the
-/// ~10 km area as a dot.
+/// ~10 km area as a dot; the nominal end marker among them.
 #[test]
 fn the_monte_carlo_globe_frames_the_landing_area() {
     use edla::sim::dispersion::{Dispersions, MonteCarlo};
@@ -222,6 +222,19 @@ fn the_monte_carlo_globe_frames_the_landing_area() {
         "{lo} {hi}"
     );
     assert!((hi - lo).max_element() > 200.0, "{lo} {hi}");
+    // The nominal run's end marker sits among the end points, not at its stop altitude times
+    // the exaggeration (which put it 140 px below the ellipse in the app's 440 px view).
+    let stop = fig
+        .scene
+        .markers
+        .iter()
+        .find(|m| m.kind == edla::render::scene::MarkerKind::Stop)
+        .expect("the nominal run's end marker");
+    let at = fig.camera.project(stop.position, Vec2::ZERO, size).unwrap();
+    assert!(
+        at.cmpge(lo).all() && at.cmple(hi).all(),
+        "the end marker at {at}, the marks within {lo} {hi}"
+    );
     let whole = Figure::new(&nominal, &[], None, View::All, Theme::new(ThemeKind::Light));
     let (lo, hi) = span(&whole.camera);
     assert!(

@@ -326,11 +326,19 @@ impl GlobeScene {
             .collect()
     }
 
-    /// Lowers the ground track to the height of the ground marks, for a view zoomed to a
-    /// landing area: lifted 13 km it would end beside the marks, not among them.
+    /// Lowers the ground track and the run's end marker to the height of the ground marks, for
+    /// a view zoomed to a landing area: lifted 13 km the track would end beside the marks, and
+    /// the end, at its altitude times the exaggeration, would show far from the runs' ends.
     pub fn lower_ground_track_to_marks(&mut self) {
         for p in &mut self.ground_track {
             *p = p.normalize_or_zero() * GROUND_MARK_RHO;
+        }
+        for m in self
+            .markers
+            .iter_mut()
+            .filter(|m| m.kind == MarkerKind::Stop)
+        {
+            m.position = m.position.normalize_or_zero() * GROUND_MARK_RHO;
         }
     }
 
