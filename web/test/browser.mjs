@@ -326,7 +326,7 @@ async function main() {
         lastFrames = m.frames;
       }
       const secs = (Date.now() - t0) / 1000;
-      console.log(`     Monte Carlo in the page: ${m.mc_done}/${m.mc_total} runs in ${secs.toFixed(2)} s, ${m.frames - frames0} frames (${progressFrames} seen mid-run), frame CPU median ${f1(median(cpu))} ms, max ${f1(Math.max(...cpu))} ms, longest slice ${f1(m.mc_slice_max_ms)} ms; a script call waited median ${median(waits)} ms, max ${Math.max(...waits)} ms (${waits.length} calls)`);
+      console.log(`     Monte Carlo in the page: ${m.mc_done}/${m.mc_total} runs in ${secs.toFixed(2)} s, ${m.frames - frames0} frames (${m.mc_progress_frames} drawn mid-run, ${progressFrames} seen by a poll), frame CPU median ${f1(median(cpu))} ms, max ${f1(Math.max(...cpu))} ms, longest slice ${f1(m.mc_slice_max_ms)} ms; a script call waited median ${median(waits)} ms, max ${Math.max(...waits)} ms (${waits.length} calls)`);
       check(m.mc_total === 1000 && m.mc_done === 1000, '1000 dispersed runs done in the page', `${m.mc_done}/${m.mc_total}`);
       check(secs <= 5, '1000 dispersed runs in the browser within 5 s', `${secs.toFixed(2)} s`);
       // A slice stops at the first run to end after 20 ms (a FIRE II run takes ~1 ms here) and
@@ -334,7 +334,10 @@ async function main() {
       // budget RAIL gives a page to answer input. Frames carry no runs: their CPU stays within
       // 70 ms, the first drawing of the finished Monte Carlo figure (~35 ms here) included.
       check(m.mc_slice_max_ms > 0 && m.mc_slice_max_ms <= 50 && Math.max(...cpu) <= 70, 'the page answers during the Monte Carlo (runs in slices of 20 ms between frames, none a long task)', `longest slice ${f1(m.mc_slice_max_ms)} ms, max frame CPU ${f1(Math.max(...cpu))} ms`);
-      check(progressFrames >= 1, 'frames show the progress while the runs fly', `${progressFrames} frames seen mid-run`);
+      // The pacer asks for the first progress frame after 100 ms of runs, and 1 000 runs take
+      // over 0.5 s of slices in the page: a frame shows them under way, whatever the machine's
+      // speed (the app counts them; a poll can miss a frame between two runs' ends).
+      check(m.mc_progress_frames >= 1, 'frames show the progress while the runs fly', `${m.mc_progress_frames} frames drawn mid-run`);
       const file = join(OUT, 'montecarlo.png');
       await new Promise((r) => setTimeout(r, 500));
       await page.screenshot({ path: file });

@@ -189,6 +189,9 @@ struct WebApp {
     last_update_ms: f64,
     /// The run whose `edla:update` event the page has been sent.
     runs_announced: u64,
+    /// Frames drawn with a Monte Carlo part flown (some runs in, not all), for the test
+    /// harness.
+    mc_progress_frames: u64,
 }
 
 /// Sends the page `edla:update` with the outputs of the run now shown, once per run.
@@ -251,6 +254,15 @@ impl eframe::App for WebApp {
             &JsValue::from_f64(self.inner.frames as f64),
         );
         set_prop("__edla_frame_ms", &JsValue::from_f64(t1 - t0));
+        if self
+            .inner
+            .state
+            .monte_carlo
+            .as_ref()
+            .is_some_and(|r| !r.results.is_empty() && !r.done())
+        {
+            self.mc_progress_frames += 1;
+        }
         montecarlo::after_frame(self);
     }
 
@@ -333,6 +345,7 @@ async fn start_inner() -> Result<(), JsValue> {
                     pending: Vec::new(),
                     last_update_ms: 0.0,
                     runs_announced: 0,
+                    mc_progress_frames: 0,
                 }))
             }),
         )
@@ -416,10 +429,11 @@ pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
 }
 
 /// `{"frames": …, "last_update_ms": …, "frame_cpu_ms": …, "peak_g": …, "mc_done": …,
-/// "mc_total": …, "mc_slice_max_ms": …, "planet": …, "imagery": "pending" | "ready" | "failed" |
-/// "none", "eye": [x, y, z]}`: counters for the test harness (`mc_slice_max_ms`: the longest
-/// slice of Monte Carlo runs flown between frames; `eye`: the globe camera's eye, planet radii
-/// from the centre).
+/// "mc_total": …, "mc_slice_max_ms": …, "mc_progress_frames": …, "planet": …, "imagery":
+/// "pending" | "ready" | "failed" | "none", "eye": [x, y, z]}`: counters for the test harness
+/// (`mc_slice_max_ms`: the longest slice of Monte Carlo runs flown between frames;
+/// `mc_progress_frames`: frames drawn with a Monte Carlo part flown; `eye`: the globe camera's
+/// eye, planet radii from the centre).
 #[wasm_bindgen]
 pub fn metrics() -> Result<String, JsValue> {
     let runner = RUNNER.with(|r| r.borrow().clone()).ok_or("not started")?;
@@ -439,7 +453,7 @@ pub fn metrics() -> Result<String, JsValue> {
     };
     let eye = app.inner.state.figure.camera.eye();
     Ok(format!(
-        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"mc_slice_max_ms\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
+        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"mc_slice_max_ms\":{},\"mc_progress_frames\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
         app.inner.frames,
         app.last_update_ms,
         app.inner.frame_cpu_ms,
@@ -447,6 +461,7 @@ pub fn metrics() -> Result<String, JsValue> {
         mc_done,
         mc_total,
         montecarlo::longest_slice_ms(),
+        app.mc_progress_frames,
         eye.x,
         eye.y,
         eye.z

@@ -9,7 +9,7 @@ use std::cell::RefCell;
 use edla::app::montecarlo::{BETWEEN_FRAMES_SLICE_MS, BetweenFrames};
 use wasm_bindgen::prelude::*;
 
-use super::{WebApp, repaint, running_app, window};
+use super::{WebApp, has_panicked, repaint, running_app, window};
 
 /// The callback the slices are queued with, and the pacing state.
 struct Pump {
@@ -85,7 +85,8 @@ fn post(pump: &mut Pump) {
 /// and asks for a frame when the progress is due or the last run is in.
 fn slice() {
     let start_ms = now_ms();
-    // `None`: the app is busy (a frame, a page API call); the slice is posted again.
+    // `None`: the app is busy (a frame, a page API call) and the slice is posted again, or
+    // it has panicked and the pump stops.
     let flown = running_app(|app| {
         let remain = app.inner.state.step_monte_carlo(BETWEEN_FRAMES_SLICE_MS);
         let finished = !remain && app.inner.state.monte_carlo.is_some();
@@ -98,7 +99,9 @@ fn slice() {
         let pump = p.as_mut()?;
         pump.posted = false;
         let Some((remain, finished, frames)) = flown else {
-            post(pump);
+            if !has_panicked() {
+                post(pump);
+            }
             return Some(false);
         };
         let frame_drawn = frames != pump.frames;
