@@ -1,7 +1,7 @@
 //! The Monte Carlo in the app: the current scenario flown many times with its inputs dispersed,
-//! a slice of runs per frame in the window, slices between frames in the page
-//! ([`BetweenFrames`]), so both keep answering, with progress and a cancel; when every run is in, the figure shows the footprint, the histograms and the runs
-//! faint behind the nominal one.
+//! a slice of runs per frame in the window and slices between frames in the page
+//! ([`BetweenFrames`]), so both keep answering, with progress and a cancel; when every run is
+//! in, the figure shows the footprint, the histograms and the runs faint behind the nominal one.
 
 use egui::RichText;
 use web_time::Instant;
