@@ -136,6 +136,11 @@ impl AppState {
         true
     }
 
+    /// Whether a Monte Carlo is under way (started, not every run in).
+    pub fn monte_carlo_under_way(&self) -> bool {
+        self.monte_carlo.as_ref().is_some_and(|r| !r.done())
+    }
+
     /// Stops a Monte Carlo and goes back to the single run.
     pub fn cancel_monte_carlo(&mut self) {
         if self.monte_carlo.take().is_some() {
@@ -205,8 +210,7 @@ pub fn monte_carlo_panel(ui: &mut egui::Ui, st: &mut AppState) {
     ui.add_space(6.0);
     ui.label(RichText::new(tr(l, "montecarlo.title")).strong())
         .on_hover_text(tr(l, "montecarlo.title_tip"));
-    let running = st.monte_carlo.as_ref().is_some_and(|r| !r.done());
-    if running {
+    if st.monte_carlo_under_way() {
         let (n, total) = st
             .monte_carlo
             .as_ref()

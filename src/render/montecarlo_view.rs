@@ -189,7 +189,7 @@ impl Figure {
             let size = fp.map_or(0.01, |f| (f.semi_major_km / radius_km).to_degrees() * 0.03);
             let outline = fp.map(|f| f.outline_deg(91, radius_km)).unwrap_or_default();
             scene.add_ground_marks(&ends, size.max(1e-4), &outline);
-            scene.lower_ground_track_to_marks();
+            scene.lower_track_and_end_to_marks();
             scene.drop_lines = false;
         }
         // The globe zoomed to the landing area: the end points and the ellipse fill the view.

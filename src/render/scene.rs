@@ -329,7 +329,7 @@ impl GlobeScene {
     /// Lowers the ground track and the run's end marker to the height of the ground marks, for
     /// a view zoomed to a landing area: lifted 13 km the track would end beside the marks, and
     /// the end, at its altitude times the exaggeration, would show far from the runs' ends.
-    pub fn lower_ground_track_to_marks(&mut self) {
+    pub fn lower_track_and_end_to_marks(&mut self) {
         for p in &mut self.ground_track {
             *p = p.normalize_or_zero() * GROUND_MARK_RHO;
         }

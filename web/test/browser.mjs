@@ -314,19 +314,15 @@ async function main() {
       const cpu = [];
       const waits = [];
       const frames0 = m.frames;
-      let progressFrames = 0;
-      let lastFrames = m.frames;
       while (m.mc_done < m.mc_total && Date.now() - t0 < 30000) {
         await new Promise((r) => setTimeout(r, 50));
         const ask = Date.now();
         m = JSON.parse(await page.evaluate(() => window.__edla_api.metrics()));
         waits.push(Date.now() - ask);
         cpu.push(m.frame_cpu_ms);
-        if (m.frames !== lastFrames && m.mc_done < m.mc_total) progressFrames += 1;
-        lastFrames = m.frames;
       }
       const secs = (Date.now() - t0) / 1000;
-      console.log(`     Monte Carlo in the page: ${m.mc_done}/${m.mc_total} runs in ${secs.toFixed(2)} s, ${m.frames - frames0} frames (${m.mc_progress_frames} drawn mid-run, ${progressFrames} seen by a poll), frame CPU median ${f1(median(cpu))} ms, max ${f1(Math.max(...cpu))} ms, longest slice ${f1(m.mc_slice_max_ms)} ms; a script call waited median ${median(waits)} ms, max ${Math.max(...waits)} ms (${waits.length} calls)`);
+      console.log(`     Monte Carlo in the page: ${m.mc_done}/${m.mc_total} runs in ${secs.toFixed(2)} s, ${m.frames - frames0} frames (${m.mc_progress_frames} drawn mid-run), frame CPU median ${f1(median(cpu))} ms, max ${f1(Math.max(...cpu))} ms, longest slice ${f1(m.mc_slice_max_ms)} ms; a script call waited median ${median(waits)} ms, max ${Math.max(...waits)} ms (${waits.length} calls)`);
       check(m.mc_total === 1000 && m.mc_done === 1000, '1000 dispersed runs done in the page', `${m.mc_done}/${m.mc_total}`);
       check(secs <= 5, '1000 dispersed runs in the browser within 5 s', `${secs.toFixed(2)} s`);
       // A slice stops at the first run to end after 20 ms (a FIRE II run takes ~1 ms here) and

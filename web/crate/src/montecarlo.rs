@@ -36,13 +36,7 @@ fn now_ms() -> f64 {
 /// Called after each frame: starts the pump when the app has a Monte Carlo under way and no
 /// slice is posted.
 pub fn after_frame(app: &WebApp) {
-    let running = app
-        .inner
-        .state
-        .monte_carlo
-        .as_ref()
-        .is_some_and(|r| !r.done());
-    if !running {
+    if !app.inner.state.monte_carlo_under_way() {
         return;
     }
     PUMP.with(|p| {
