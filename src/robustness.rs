@@ -7,6 +7,7 @@
 use crate::cli::summary_text;
 use crate::sim::scenario::Scenario;
 use crate::sim::trajectory::Trajectory;
+use crate::words::StopReasonWords;
 
 /// The keys of the summary JSON that may be null: each is an `Option` in the core, a section
 /// or a moment that a run may not have (no skip or no apogee in it, no descent system, a
@@ -100,7 +101,7 @@ pub fn check_outputs(scenario: &Scenario, t: &Trajectory) -> Result<(), String> 
             }
         }
     }
-    let json = t.summary_json();
+    let json = crate::words::summary_json(t);
     if let Some(n) = json_null_paths(&json)
         .into_iter()
         .find(|n| !JSON_MAY_BE_NULL.contains(&n.as_str()))

@@ -51,10 +51,11 @@ fn allen_eggers_differs_on_a_real_trajectory() {
     assert!(g.difference_percent.abs() > 5.0, "{g:?}");
     assert!(rep.fit.unwrap().method.contains("least squares"));
     // FIRE II's radiative peak lies at a density above Tauber–Sutton's fitted 6.31e-4 kg/m³.
+    // (The core says it by message key: `core.theory.density_outside` in the string tables.)
     assert!(
         rep.notes
             .iter()
-            .any(|n| n.contains("outside the relation's fitted range: density")),
+            .any(|n| n.outside.iter().any(|o| o.key == "density_outside")),
         "{:?}",
         rep.notes
     );

@@ -4,6 +4,7 @@
 //! that only the English table uses. The words are found from the tables themselves, so a new
 //! English string that is left untranslated, or built in the code, fails the test.
 
+use edla::words::TheoryWords;
 use std::collections::{BTreeSet, HashMap};
 
 use edla::app::url::state_from_query;
@@ -142,8 +143,6 @@ fn the_theory_panel_speaks_italian_for_every_preset() {
     let mut notes = 0;
     for p in PRESETS {
         let rep = TheoryReport::of(&p.scenario().run());
-        // The English notes are the JSON's and the command line's, unchanged.
-        assert_eq!(rep.notes, rep.notes_in(Lang::En), "{}", p.id);
         let mut texts = rep.notes_in(Lang::It);
         notes += texts.len();
         texts.push(rep.label_in(Lang::It).to_string());

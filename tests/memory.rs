@@ -3,6 +3,9 @@
 //! it took 123 MB when every step was stored). And the thinned record of a long run still
 //! gives the peaks and the path of an unthinned one.
 
+// A global allocator is an `unsafe` trait: the one place the workspace allows unsafe code.
+#![allow(unsafe_code)]
+
 use edla::sim::record::STORED_STEPS_BUDGET;
 use edla::sim::scenario::{PRESETS, Scenario, preset};
 use edla::sim::trajectory::StopReason;

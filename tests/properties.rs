@@ -17,6 +17,7 @@ mod common;
 use edla::robustness::{check_outputs, json_null_paths};
 use edla::sim::dispersion::{Dispersions, MonteCarlo};
 use edla::sim::scenario::{PRESETS, Scenario, ScenarioError};
+use edla::words::StopReasonWords;
 use proptest::prelude::*;
 use proptest::sample::Index;
 use toml::{Table, Value};

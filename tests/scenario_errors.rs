@@ -2,6 +2,7 @@
 //! panic and never a silent NaN.
 
 use edla::sim::Scenario;
+use edla::words::ScenarioErrorWords;
 
 const BASE: &str = include_str!("../scenarios/fire-ii.toml");
 

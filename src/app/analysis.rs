@@ -1,6 +1,7 @@
 //! The analysis side panel: each term of the equations at the cursor time, the closed form
 //! against the numbers, and the comparisons (the particular cases, gliding against ballistic).
 
+use crate::words::TheoryWords;
 use egui::RichText;
 
 use super::i18n::{tr, trf};
@@ -105,7 +106,7 @@ pub fn comparison_table(ui: &mut egui::Ui, st: &AppState) {
             }
             ui.end_row();
             for (label, t) in &st.variants {
-                let o = Outcome::of(crate::sim::compare::overlay_label_in(l, label), t);
+                let o = Outcome::of(crate::words::overlay_label_in(l, label), t);
                 ui.label(&o.label);
                 for (_, d) in o.differences_percent(&current) {
                     ui.label(RichText::new(format!("{d:+.1} %")).monospace());

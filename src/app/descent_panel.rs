@@ -1,6 +1,7 @@
 //! The descent in the app: its equations and the run's timeline, burn and landing beside them,
 //! and the event buttons of the timeline.
 
+use crate::words::StopReasonWords;
 use egui::RichText;
 
 use super::i18n::{name_in, tr, trf};

@@ -2,6 +2,7 @@
 //! laid over it, the trajectories flown from it, and the figure drawn from those. Pure logic (no
 //! window), so it is tested natively and runs unchanged in the browser.
 
+use crate::words::ScenarioErrorWords;
 use web_time::Instant;
 
 use super::inputs::{INPUTS, Input};
@@ -371,8 +372,11 @@ impl AppState {
                     Vec::new()
                 };
                 if self.show_glide {
-                    self.variants
-                        .push(crate::sim::compare::glide_counterpart(&sc));
+                    let (label, run) = crate::sim::compare::glide_counterpart(&sc);
+                    self.variants.push((
+                        crate::words::run_label_in(crate::i18n::Lang::En, &label),
+                        run,
+                    ));
                 }
                 self.scenario = sc;
             }
@@ -408,7 +412,7 @@ impl AppState {
         let mut overlays: Vec<(String, &Trajectory)> = self
             .variants
             .iter()
-            .map(|(l, t)| (crate::sim::compare::overlay_label_in(lang, l), t))
+            .map(|(l, t)| (crate::words::overlay_label_in(lang, l), t))
             .collect();
         if let Some((l, t)) = &self.pinned {
             let label = crate::i18n::trf(lang, "figure.pinned", &[("label", l)]);

@@ -1,6 +1,7 @@
 //! The bottom of the window: the summary strip (peaks, loads, touchdown, why the run ended) and
 //! the timeline (play, speed, the time slider, the event buttons).
 
+use crate::words::StopReasonWords;
 use egui::RichText;
 
 use super::i18n::{tr, trf};

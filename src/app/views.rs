@@ -10,6 +10,8 @@ use crate::render::path_colour::PathQuantity;
 use crate::render::plots::{PlotKind, show_plot};
 use crate::sim::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
 
+/// The central views: the interactive globe and the plots with their linked cursor, in the
+/// space left by the panels (`narrow`: one column).
 pub fn central(ui: &mut egui::Ui, st: &mut AppState, narrow: bool) {
     let full = ui.available_rect_before_wrap();
     let hovered_t = match st.view {

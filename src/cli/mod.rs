@@ -179,7 +179,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
             let sc = a.source.load()?;
             let traj = sc.run();
             if let Some(p) = &a.json {
-                let text = serde_json::to_string_pretty(&traj.summary_json())
+                let text = serde_json::to_string_pretty(&crate::words::summary_json(&traj))
                     .map_err(|e| CliError(format!("--json: {e}")))?;
                 write(p, "--json", &text)?;
             }

@@ -1,5 +1,6 @@
 //! `edla render`: fly a scenario and draw its figure offscreen into a PNG.
 
+use crate::words::StopReasonWords;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -217,7 +218,13 @@ fn overlays(sc: &Scenario, which: OverlayArg) -> Vec<(String, Trajectory)> {
     match which {
         OverlayArg::None => Vec::new(),
         OverlayArg::Models => sc.model_variants(),
-        OverlayArg::GlideVsBallistic => vec![crate::sim::compare::glide_counterpart(sc)],
+        OverlayArg::GlideVsBallistic => {
+            let (label, run) = crate::sim::compare::glide_counterpart(sc);
+            vec![(
+                crate::words::run_label_in(crate::i18n::Lang::En, &label),
+                run,
+            )]
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 //! The readable summary table of `edla simulate` (units in the headers).
 
+use crate::words::StopReasonWords;
 use std::fmt::Write as _;
 
 use crate::sim::heating::radiative_equilibrium_wall_k;

@@ -1,6 +1,8 @@
 //! `edla theory` and `edla compare`: the closed forms beside the numbers, and the scenario flown
 //! several ways.
 
+use crate::i18n::Lang;
+use crate::words::{self, StopReasonWords, TheoryWords};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -52,8 +54,8 @@ pub fn run_theory(a: &TheoryArgs) -> Result<String, CliError> {
     let traj = sc.run();
     let rep = TheoryReport::of(&traj);
     if let Some(p) = &a.json {
-        let text =
-            serde_json::to_string_pretty(&rep).map_err(|e| CliError(format!("--json: {e}")))?;
+        let text = serde_json::to_string_pretty(&words::TheoryJson::of(&rep))
+            .map_err(|e| CliError(format!("--json: {e}")))?;
         write(p, "--json", &text)?;
     }
     Ok(theory_text(&sc.name, &rep, traj.stop_reason.describe()))
@@ -70,7 +72,7 @@ pub fn theory_text(name: &str, rep: &TheoryReport, stop: String) -> String {
         let _ = writeln!(o, "no closed form applies");
     } else {
         let _ = writeln!(o, "closed form: {} — {}", rep.regime, rep.source);
-        let _ = writeln!(o, "assumes: {}", rep.assumptions);
+        let _ = writeln!(o, "assumes: {}", rep.assumptions_in(Lang::En));
         if let Some(f) = &rep.fit {
             let _ = writeln!(
                 o,
@@ -93,7 +95,7 @@ pub fn theory_text(name: &str, rep: &TheoryReport, stop: String) -> String {
             );
         }
     }
-    for n in &rep.notes {
+    for n in rep.notes_in(Lang::En) {
         let _ = writeln!(o, "note: {n}");
     }
     o
@@ -109,7 +111,7 @@ pub fn run_compare(a: &CompareArgs) -> Result<String, CliError> {
         compare::models(&sc)
     };
     if let Some(p) = &a.json {
-        let text = serde_json::to_string_pretty(&cmp.to_json())
+        let text = serde_json::to_string_pretty(&words::comparison_json(&cmp))
             .map_err(|e| CliError(format!("--json: {e}")))?;
         write(p, "--json", &text)?;
     }
@@ -118,9 +120,9 @@ pub fn run_compare(a: &CompareArgs) -> Result<String, CliError> {
 
 /// The comparison as a table: outcomes, then differences from the first run.
 pub fn compare_text(name: &str, cmp: &Comparison) -> String {
-    let o = cmp.outcomes();
+    let o = words::comparison_outcomes(cmp);
     let mut t = String::new();
-    let _ = writeln!(t, "{name}: {}", cmp.title);
+    let _ = writeln!(t, "{name}: {}", words::comparison_title(cmp.kind));
     let _ = writeln!(
         t,
         "\n{:<28} {:>10} {:>12} {:>12} {:>11} {:>10}  stop",

@@ -2,6 +2,7 @@
 //! fairing, insertion), the burnouts on the profile, the notes under the plot titles, the extra
 //! series (inertial speed, flight-path angle) and the summary line.
 
+use crate::words::StopReasonWords;
 use egui::Color32;
 
 use super::plots::{Curve, CurveStyle, PlotKind, PlotMarker, Series};

@@ -2,6 +2,7 @@
 //! picture in a window, a browser canvas or an offscreen PNG.
 
 use crate::i18n::{Lang, model_in, name_in, planet_in, tr, trf};
+use crate::words::StopReasonWords;
 use std::sync::Arc;
 
 use egui::{Color32, Pos2, Rect, Vec2};

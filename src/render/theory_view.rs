@@ -1,6 +1,7 @@
 //! The closed form on the figure: which plots show it, its curve along the run, and the line
 //! under a plot's title with its difference from the numbers.
 
+use crate::words::TheoryWords;
 use egui::Color32;
 
 use super::plots::{Curve, CurveStyle, PlotKind};

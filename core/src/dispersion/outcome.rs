@@ -1,0 +1,91 @@
+//! What one dispersed run gives: its peaks and loads, where it ended, how far along and across
+//! the nominal track, and why it stopped.
+
+use super::Draw;
+use crate::math::DetMath;
+use crate::trajectory::Trajectory;
+use crate::units::{j_m2_to_j_cm2, m_to_km, rad_to_deg, w_m2_to_w_cm2};
+
+/// The outcomes of a run, with the names (units in them) the simulate JSON uses.
+pub const OUTCOMES: [&str; 10] = [
+    "peak_deceleration_g",
+    "peak_heat_flux_w_cm2",
+    "heat_load_j_cm2",
+    "peak_dynamic_pressure_kpa",
+    "final_time_s",
+    "final_speed_m_s",
+    "downrange_km",
+    "crossrange_km",
+    "final_latitude_deg",
+    "final_longitude_deg",
+];
+
+/// One run's outcomes, in [`OUTCOMES`] order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// The values.
+    pub values: [f64; OUTCOMES.len()],
+    /// Why it stopped (the stop reason's id).
+    pub stop_reason: &'static str,
+}
+
+/// One run of a Monte Carlo: its index, the deviations drawn and what came out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Run index (0-based).
+    pub index: usize,
+    /// The deviations.
+    pub draw: Draw,
+    /// The outcomes.
+    pub outcome: Outcome,
+}
+
+impl Outcome {
+    /// The value of outcome `name`.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        OUTCOMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| self.values[i])
+    }
+
+    /// The outcomes of `t`, the along- and cross-track distances measured from the nominal
+    /// start (`lat0`, `lon0`, rad) along the nominal heading `heading0` (rad), on the sphere of
+    /// radius `radius_m`: the cross-track angle δ = asin(sin d sin(θ − ψ0)) and the along-track
+    /// angle acos(cos d / cos δ), d the central angle to the end point and θ its bearing.
+    pub fn of(t: &Trajectory, (lat0, lon0, heading0): (f64, f64, f64), radius_m: f64) -> Self {
+        let s = &t.summary;
+        let f = &s.final_sample;
+        let (lat, lon) = (f.lat_rad, f.lon_rad);
+        let dlon = lon - lon0;
+        let (sp0, cp0) = lat0.dsin_cos();
+        let (sp, cp) = lat.dsin_cos();
+        let cos_d = (sp0 * sp + cp0 * cp * dlon.dcos()).clamp(-1.0, 1.0);
+        let d = cos_d.dacos();
+        let bearing = (dlon.dsin() * cp).datan2(cp0 * sp - sp0 * cp * dlon.dcos());
+        let cross = (d.dsin() * (bearing - heading0).dsin())
+            .clamp(-1.0, 1.0)
+            .dasin();
+        let along = (cos_d / cross.dcos()).clamp(-1.0, 1.0).dacos();
+        let along = if (bearing - heading0).dcos() < 0.0 {
+            -along
+        } else {
+            along
+        };
+        Self {
+            values: [
+                s.peak_deceleration.value,
+                w_m2_to_w_cm2(s.peak_heat_flux.value),
+                j_m2_to_j_cm2(s.heat_load_j_m2),
+                s.peak_dynamic_pressure.value / 1e3,
+                f.t_s,
+                f.speed_m_s,
+                m_to_km(along * radius_m),
+                m_to_km(cross * radius_m),
+                rad_to_deg(lat),
+                rad_to_deg(lon),
+            ],
+            stop_reason: t.stop_reason.id(),
+        }
+    }
+}

@@ -1,0 +1,473 @@
+//! Validation of a launch vehicle: `[[stages]]`, `[guidance]` and the `[vehicle]` payload and
+//! fairing keys.
+
+use super::checks::{choice, limits, ranged, required, table_rows};
+use super::{ScenarioError, ScenarioFile};
+use crate::ascent::{
+    AscentGuidance, AscentVehicle, Fairing, LowerGuidance, MAX_STAGES, PitchOver, Stage, UpperLaw,
+};
+use crate::math::DetMath;
+use crate::units::{G0_M_S2, deg_to_rad, km_to_m};
+
+/// Flight-path angle a pitch table's vertical start is turned to as the table leaves 90° (deg).
+pub const DEFAULT_TABLE_KICK_DEG: f64 = 89.9;
+/// Largest specific impulse accepted (s): above any chemical engine (H2/O2 vacuum ≈ 465 s) and
+/// leaving room for nuclear-thermal studies.
+const MAX_ISP_S: f64 = 1000.0;
+
+/// What the ascent validation needs to know of the rest of the file.
+pub(super) struct AscentContext {
+    /// Ambient pressure at the pad (Pa), for a sea-level thrust.
+    pub surface_pressure_pa: f64,
+    /// Gravity at the start (m/s²), for the thrust-to-weight check.
+    pub start_gravity_m_s2: f64,
+    /// The start is on the ground at rest.
+    pub from_pad: bool,
+    /// Start flight-path angle (rad).
+    pub start_flight_path_rad: f64,
+}
+
+fn err(key: impl Into<String>, msg: impl Into<String>) -> ScenarioError {
+    ScenarioError::new(key, msg)
+}
+
+impl ScenarioFile {
+    /// The launch vehicle, if the file has `[[stages]]`; its keys without stages are errors.
+    pub(super) fn ascent(
+        &self,
+        ctx: &AscentContext,
+    ) -> Result<Option<AscentVehicle>, ScenarioError> {
+        let v = self.vehicle.clone().unwrap_or_default();
+        let Some(files) = &self.stages else {
+            for (key, given) in [
+                ("vehicle.payload_kg", v.payload_kg.is_some()),
+                ("vehicle.fairing_kg", v.fairing_kg.is_some()),
+                (
+                    "vehicle.fairing_jettison_altitude_km",
+                    v.fairing_jettison_altitude_km.is_some(),
+                ),
+                ("guidance", self.guidance.is_some()),
+                (
+                    "stop.at",
+                    self.stop.as_ref().is_some_and(|s| s.at.is_some()),
+                ),
+            ] {
+                if given {
+                    return Err(err(key, "applies to a launch vehicle: add [[stages]]"));
+                }
+            }
+            return Ok(None);
+        };
+        if files.is_empty() || files.len() > MAX_STAGES {
+            return Err(err(
+                "stages",
+                format!("{} stages: allowed 1 to {MAX_STAGES}", files.len()),
+            ));
+        }
+        let mut stages = Vec::new();
+        for (i, f) in files.iter().enumerate() {
+            stages.push(stage(i, f, ctx.surface_pressure_pa)?);
+        }
+        let payload_kg = ranged(
+            "vehicle.payload_kg",
+            v.payload_kg.unwrap_or(0.0),
+            0.0,
+            false,
+            limits::MASS_KG,
+            "kg",
+        )?;
+        let fairing = match (v.fairing_kg, v.fairing_jettison_altitude_km) {
+            (Some(m), Some(h)) => Some(Fairing {
+                mass_kg: ranged("vehicle.fairing_kg", m, 0.0, true, limits::MASS_KG, "kg")?,
+                jettison_altitude_m: km_to_m(ranged(
+                    "vehicle.fairing_jettison_altitude_km",
+                    h,
+                    0.0,
+                    true,
+                    1.0e4,
+                    "km",
+                )?),
+            }),
+            (Some(_), None) => {
+                return Err(err(
+                    "vehicle.fairing_jettison_altitude_km",
+                    "missing: the altitude in km at which the fairing goes",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(err(
+                    "vehicle.fairing_kg",
+                    "missing: the fairing's mass in kg (for its jettison altitude)",
+                ));
+            }
+            (None, None) => None,
+        };
+        let guidance = self.ascent_guidance(stages.len(), ctx)?;
+        let vehicle = AscentVehicle {
+            stages,
+            payload_kg,
+            fairing,
+            guidance,
+        };
+        let m0 = vehicle.liftoff_mass_kg();
+        if let Some(m) = v.mass_kg
+            && (m - m0).abs() > 1e-9 * m0
+        {
+            return Err(err(
+                "vehicle.mass_kg",
+                format!(
+                    "{m} kg disagrees with the lift-off mass of the stages, payload and fairing ({m0} kg): omit it"
+                ),
+            ));
+        }
+        if ctx.from_pad {
+            let s = &vehicle.stages[0];
+            let weight = m0 * ctx.start_gravity_m_s2;
+            let thrust = s.thrust_n(ctx.surface_pressure_pa);
+            if s.coast_before_s == 0.0 && thrust <= weight {
+                return Err(err(
+                    "stages[0].thrust_kn",
+                    format!(
+                        "thrust-to-weight at lift-off {:.3} ≤ 1 ({:.1} kN against {:.1} kN): the vehicle cannot leave the pad",
+                        thrust / weight,
+                        thrust / 1e3,
+                        weight / 1e3
+                    ),
+                ));
+            }
+        }
+        Ok(Some(vehicle))
+    }
+
+    fn ascent_guidance(
+        &self,
+        n_stages: usize,
+        ctx: &AscentContext,
+    ) -> Result<AscentGuidance, ScenarioError> {
+        let Some(g) = &self.guidance else {
+            if ctx.from_pad && ctx.start_flight_path_rad.dcos().abs() > 1e-9 {
+                return Err(err(
+                    "guidance",
+                    "missing: an inclined start from rest needs kind = \"gravity-turn\" with its pitch-over (the end of the held start path)",
+                ));
+            }
+            return Ok(AscentGuidance {
+                lower: LowerGuidance::AlongVelocity,
+                upper: None,
+            });
+        };
+        let kind = choice(
+            "guidance.kind",
+            required(
+                "guidance.kind",
+                g.kind.as_deref(),
+                "gravity-turn or pitch-table",
+            )?,
+            &["gravity-turn", "pitch-table"],
+        )?;
+        let kick = match g.pitch_over_flight_path_deg {
+            Some(d) => Some(deg_to_rad(ranged(
+                "guidance.pitch_over_flight_path_deg",
+                d,
+                0.0,
+                true,
+                90.0,
+                "deg",
+            )?)),
+            None => None,
+        };
+        let lower = if kind == "gravity-turn" {
+            if g.pitch_table.is_some() {
+                return Err(err(
+                    "guidance.pitch_table",
+                    "applies to kind = \"pitch-table\"",
+                ));
+            }
+            let given: Vec<PitchOver> = [
+                g.pitch_over_altitude_km
+                    .map(|h| {
+                        ranged("guidance.pitch_over_altitude_km", h, 0.0, true, 1.0e3, "km")
+                            .map(|h| PitchOver::Altitude(km_to_m(h)))
+                    })
+                    .transpose()?,
+                g.pitch_over_time_s
+                    .map(|t| {
+                        ranged("guidance.pitch_over_time_s", t, 0.0, true, 1.0e4, "s")
+                            .map(PitchOver::Time)
+                    })
+                    .transpose()?,
+                g.pitch_over_speed_m_s
+                    .map(|v| {
+                        ranged("guidance.pitch_over_speed_m_s", v, 0.0, true, 1.0e4, "m/s")
+                            .map(PitchOver::Speed)
+                    })
+                    .transpose()?,
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
+            if given.len() != 1 {
+                return Err(err(
+                    "guidance.pitch_over_altitude_km",
+                    "give exactly one of pitch_over_altitude_km, pitch_over_time_s, pitch_over_speed_m_s",
+                ));
+            }
+            LowerGuidance::GravityTurn {
+                pitch_over: given[0],
+                flight_path_rad: kick,
+            }
+        } else {
+            let pts = g.pitch_table.as_ref().ok_or_else(|| {
+                err(
+                    "guidance.pitch_table",
+                    "missing: [[time_s, pitch_deg], …] in increasing time",
+                )
+            })?;
+            if pts.is_empty() {
+                return Err(err(
+                    "guidance.pitch_table",
+                    "needs at least one [time_s, pitch_deg] point",
+                ));
+            }
+            table_rows("guidance.pitch_table", pts)?;
+            let mut points = Vec::new();
+            for (i, p) in pts.iter().enumerate() {
+                let key = format!("guidance.pitch_table[{i}]");
+                let t = ranged(&key, p[0], 0.0, false, limits::TIME_S, "s")?;
+                let pitch = ranged(&key, p[1], -90.0, false, 90.0, "deg")?;
+                if let Some(&(t_prev, _)) = points.last()
+                    && t <= t_prev
+                {
+                    return Err(err(
+                        key,
+                        format!(
+                            "time {t} s is out of order: times must increase (previous {t_prev} s)"
+                        ),
+                    ));
+                }
+                points.push((t, deg_to_rad(pitch)));
+            }
+            if ctx.from_pad && (points[0].1 - ctx.start_flight_path_rad).abs() > 1e-9 {
+                return Err(err(
+                    "guidance.pitch_table[0]",
+                    format!(
+                        "from rest the table must start at the start flight-path angle ({}°)",
+                        crate::units::rad_to_deg(ctx.start_flight_path_rad)
+                    ),
+                ));
+            }
+            LowerGuidance::PitchTable {
+                points,
+                kick_flight_path_rad: kick.unwrap_or(deg_to_rad(DEFAULT_TABLE_KICK_DEG)),
+            }
+        };
+        let upper = match g.upper_stage_law.as_deref() {
+            None => {
+                for (key, given) in [
+                    ("guidance.upper_from_stage", g.upper_from_stage.is_some()),
+                    (
+                        "guidance.target_altitude_km",
+                        g.target_altitude_km.is_some(),
+                    ),
+                    ("guidance.upper_pitch_deg", g.upper_pitch_deg.is_some()),
+                ] {
+                    if given {
+                        return Err(err(key, "applies with upper_stage_law"));
+                    }
+                }
+                None
+            }
+            Some(law) => {
+                let law = choice(
+                    "guidance.upper_stage_law",
+                    law,
+                    &["explicit", "fixed-attitude"],
+                )?;
+                let from = g.upper_from_stage.unwrap_or(n_stages as u64);
+                if from < 1 || from > n_stages as u64 {
+                    return Err(err(
+                        "guidance.upper_from_stage",
+                        format!(
+                            "{from} is out of range: allowed [1, {n_stages}] (1 = the bottom stage)"
+                        ),
+                    ));
+                }
+                let (other, other_given) = if law == "explicit" {
+                    ("guidance.upper_pitch_deg", g.upper_pitch_deg.is_some())
+                } else {
+                    (
+                        "guidance.target_altitude_km",
+                        g.target_altitude_km.is_some(),
+                    )
+                };
+                if other_given {
+                    return Err(err(
+                        other,
+                        format!("does not apply to upper_stage_law = \"{law}\""),
+                    ));
+                }
+                let law = if law == "explicit" {
+                    UpperLaw::Explicit {
+                        target_altitude_m: km_to_m(ranged(
+                            "guidance.target_altitude_km",
+                            required(
+                                "guidance.target_altitude_km",
+                                g.target_altitude_km,
+                                "the target orbit's altitude in km",
+                            )?,
+                            0.0,
+                            true,
+                            1.0e5,
+                            "km",
+                        )?),
+                    }
+                } else {
+                    UpperLaw::FixedAttitude {
+                        pitch_rad: deg_to_rad(ranged(
+                            "guidance.upper_pitch_deg",
+                            required(
+                                "guidance.upper_pitch_deg",
+                                g.upper_pitch_deg,
+                                "the pitch above the horizon in degrees",
+                            )?,
+                            -90.0,
+                            false,
+                            90.0,
+                            "deg",
+                        )?),
+                    }
+                };
+                Some((from as usize - 1, law))
+            }
+        };
+        Ok(AscentGuidance { lower, upper })
+    }
+}
+
+/// One stage from its file entry; `surface_pa` is the pad's ambient pressure.
+fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, ScenarioError> {
+    let key = |k: &str| format!("stages[{i}].{k}");
+    let propellant_kg = ranged(
+        &key("propellant_kg"),
+        required(
+            &key("propellant_kg"),
+            f.propellant_kg,
+            "propellant mass in kg",
+        )?,
+        0.0,
+        true,
+        limits::MASS_KG,
+        "kg",
+    )?;
+    let dry_kg = ranged(
+        &key("dry_kg"),
+        required(&key("dry_kg"), f.dry_kg, "dry (structural) mass in kg")?,
+        0.0,
+        true,
+        limits::MASS_KG,
+        "kg",
+    )?;
+    let (isp_vacuum_s, area) = match (f.isp_s, f.isp_vacuum_s) {
+        (Some(isp), None) => {
+            if f.nozzle_exit_area_m2.is_some() {
+                return Err(err(
+                    key("nozzle_exit_area_m2"),
+                    "applies with isp_vacuum_s (a thrust that changes with the ambient pressure)",
+                ));
+            }
+            (ranged(&key("isp_s"), isp, 0.0, true, MAX_ISP_S, "s")?, 0.0)
+        }
+        (None, Some(isp)) => (
+            ranged(&key("isp_vacuum_s"), isp, 0.0, true, MAX_ISP_S, "s")?,
+            ranged(
+                &key("nozzle_exit_area_m2"),
+                f.nozzle_exit_area_m2.unwrap_or(0.0),
+                0.0,
+                false,
+                limits::AREA_M2,
+                "m²",
+            )?,
+        ),
+        (Some(_), Some(_)) => {
+            return Err(err(
+                key("isp_vacuum_s"),
+                "give isp_s or isp_vacuum_s, not both",
+            ));
+        }
+        (None, None) => {
+            return Err(err(
+                key("isp_s"),
+                "missing: specific impulse in s (isp_s, or isp_vacuum_s with nozzle_exit_area_m2)",
+            ));
+        }
+    };
+    let c = isp_vacuum_s * G0_M_S2;
+    let given = [
+        f.thrust_kn.is_some(),
+        f.thrust_vacuum_kn.is_some(),
+        f.mass_flow_kg_s.is_some(),
+    ];
+    if given.iter().filter(|g| **g).count() > 1 {
+        return Err(err(
+            key("mass_flow_kg_s"),
+            "give one of thrust_kn, thrust_vacuum_kn, mass_flow_kg_s",
+        ));
+    }
+    let burn_given = match f.burn_time_s {
+        Some(t) => Some(ranged(
+            &key("burn_time_s"),
+            t,
+            0.0,
+            true,
+            limits::TIME_S,
+            "s",
+        )?),
+        None => None,
+    };
+    let vacuum_thrust_n = if let Some(t) = f.thrust_kn {
+        // With a pressure-dependent engine, thrust_kn is the thrust at the pad.
+        ranged(&key("thrust_kn"), t, 0.0, true, 1.0e6, "kN")? * 1e3 + surface_pa * area
+    } else if let Some(t) = f.thrust_vacuum_kn {
+        ranged(&key("thrust_vacuum_kn"), t, 0.0, true, 1.0e6, "kN")? * 1e3
+    } else if let Some(m) = f.mass_flow_kg_s {
+        ranged(&key("mass_flow_kg_s"), m, 0.0, true, 1.0e6, "kg/s")? * c
+    } else if let Some(t) = burn_given {
+        propellant_kg / t * c
+    } else {
+        return Err(err(
+            key("thrust_kn"),
+            "missing: one of thrust_kn, thrust_vacuum_kn, mass_flow_kg_s (or burn_time_s alone)",
+        ));
+    };
+    let flow = vacuum_thrust_n / c;
+    let propellant_time_s = propellant_kg / flow;
+    let burn_time_s = match burn_given {
+        Some(t) if t > propellant_time_s * (1.0 + 1e-9) => {
+            return Err(err(
+                key("burn_time_s"),
+                format!(
+                    "{t} s is longer than the propellant lasts ({propellant_time_s:.3} s at {flow:.3} kg/s)"
+                ),
+            ));
+        }
+        Some(t) => t.min(propellant_time_s),
+        None => propellant_time_s,
+    };
+    Ok(Stage {
+        name: f.name.clone().unwrap_or_else(|| format!("stage {}", i + 1)),
+        propellant_kg,
+        dry_kg,
+        isp_vacuum_s,
+        vacuum_thrust_n,
+        nozzle_exit_area_m2: area,
+        burn_time_s,
+        coast_before_s: ranged(
+            &key("coast_before_s"),
+            f.coast_before_s.unwrap_or(0.0),
+            0.0,
+            false,
+            limits::TIME_S,
+            "s",
+        )?,
+    })
+}

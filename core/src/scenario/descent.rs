@@ -1,0 +1,442 @@
+//! Validation of the `[[parachutes]]` and `[descent_engine]` blocks.
+
+use super::checks::{choice, limits, ranged, required};
+use super::{ScenarioError, ScenarioFile};
+use crate::descent::{
+    ApolloTargets, DeployTrigger, DescentEngine, DescentSystem, Guidance, Ignition, MAX_PARACHUTES,
+    Parachute,
+};
+use crate::units::km_to_m;
+
+/// Filling time when a parachute gives none (s).
+pub const DEFAULT_INFLATION_TIME_S: f64 = 1.0;
+/// Gate of the Apollo law when none is given: Apollo's low gate, ~500 ft (km).
+pub const DEFAULT_GATE_ALTITUDE_KM: f64 = 0.15;
+/// Descent rate at that gate (m/s).
+pub const DEFAULT_GATE_SPEED_M_S: f64 = 5.0;
+/// Descent rate at touchdown of the Apollo law (m/s).
+pub const DEFAULT_TOUCHDOWN_SPEED_M_S: f64 = 1.0;
+
+impl ScenarioFile {
+    /// The descent system; `mass_kg` is the vehicle's start mass and `start_alt_km` the start
+    /// altitude (upper bound of the altitude triggers).
+    pub(super) fn descent(
+        &self,
+        mass_kg: f64,
+        start_alt_km: f64,
+        terrain_km: f64,
+        planet: &crate::planet::Planet,
+    ) -> Result<DescentSystem, ScenarioError> {
+        let above_ground = "km (above the terrain, up to the start altitude)";
+        let files = self.parachutes.clone().unwrap_or_default();
+        if files.len() > MAX_PARACHUTES {
+            return Err(ScenarioError::new(
+                "parachutes",
+                format!(
+                    "{} parachutes: allowed at most {MAX_PARACHUTES}",
+                    files.len()
+                ),
+            ));
+        }
+        let mut parachutes = Vec::new();
+        let mut jettisoned_kg = 0.0;
+        for (i, f) in files.iter().enumerate() {
+            let key = |k: &str| format!("parachutes[{i}].{k}");
+            let area_m2 = match (f.diameter_m, f.area_m2) {
+                (Some(d), None) => {
+                    let d = ranged(&key("diameter_m"), d, 0.0, true, 200.0, "m")?;
+                    std::f64::consts::PI * d * d / 4.0
+                }
+                (None, Some(a)) => {
+                    ranged(&key("area_m2"), a, 0.0, true, limits::AREA_M2 * 3.0, "m²")?
+                }
+                (Some(_), Some(_)) => {
+                    return Err(ScenarioError::new(
+                        key("area_m2"),
+                        "give diameter_m or area_m2, not both",
+                    ));
+                }
+                (None, None) => {
+                    return Err(ScenarioError::new(
+                        key("diameter_m"),
+                        "missing: the canopy's nominal diameter in m (or area_m2)",
+                    ));
+                }
+            };
+            let cd = ranged(
+                &key("drag_coefficient"),
+                required(
+                    &key("drag_coefficient"),
+                    f.drag_coefficient,
+                    "the canopy's drag coefficient on its nominal area",
+                )?,
+                0.0,
+                true,
+                3.0,
+                "",
+            )?;
+            let given: Vec<&str> = [
+                ("deploy_mach", f.deploy_mach.is_some()),
+                (
+                    "deploy_dynamic_pressure_pa",
+                    f.deploy_dynamic_pressure_pa.is_some(),
+                ),
+                ("deploy_altitude_km", f.deploy_altitude_km.is_some()),
+                ("deploy_time_s", f.deploy_time_s.is_some()),
+                (
+                    "deploy_after_previous_s",
+                    f.deploy_after_previous_s.is_some(),
+                ),
+            ]
+            .iter()
+            .filter(|(_, set)| *set)
+            .map(|(k, _)| *k)
+            .collect();
+            let trigger = match given.as_slice() {
+                ["deploy_mach"] => DeployTrigger::Mach(ranged(
+                    &key("deploy_mach"),
+                    f.deploy_mach.unwrap_or_default(),
+                    0.0,
+                    true,
+                    50.0,
+                    "",
+                )?),
+                ["deploy_dynamic_pressure_pa"] => DeployTrigger::DynamicPressure(ranged(
+                    &key("deploy_dynamic_pressure_pa"),
+                    f.deploy_dynamic_pressure_pa.unwrap_or_default(),
+                    0.0,
+                    true,
+                    1.0e7,
+                    "Pa",
+                )?),
+                ["deploy_altitude_km"] => DeployTrigger::Altitude(km_to_m(ranged(
+                    &key("deploy_altitude_km"),
+                    f.deploy_altitude_km.unwrap_or_default(),
+                    terrain_km,
+                    true,
+                    start_alt_km,
+                    above_ground,
+                )?)),
+                ["deploy_time_s"] => DeployTrigger::Time(ranged(
+                    &key("deploy_time_s"),
+                    f.deploy_time_s.unwrap_or_default(),
+                    0.0,
+                    false,
+                    limits::TIME_S,
+                    "s",
+                )?),
+                ["deploy_after_previous_s"] if i == 0 => {
+                    return Err(ScenarioError::new(
+                        key("deploy_after_previous_s"),
+                        "the first parachute has no previous one: use deploy_time_s",
+                    ));
+                }
+                ["deploy_after_previous_s"] => DeployTrigger::AfterPrevious(ranged(
+                    &key("deploy_after_previous_s"),
+                    f.deploy_after_previous_s.unwrap_or_default(),
+                    0.0,
+                    false,
+                    limits::TIME_S,
+                    "s",
+                )?),
+                [] => {
+                    return Err(ScenarioError::new(
+                        key("deploy_mach"),
+                        "missing: one deploy trigger (deploy_mach, deploy_dynamic_pressure_pa, deploy_altitude_km, deploy_time_s or deploy_after_previous_s)",
+                    ));
+                }
+                many => {
+                    return Err(ScenarioError::new(
+                        key(many[1]),
+                        format!(
+                            "a parachute has exactly one deploy trigger; found {}",
+                            many.join(" and ")
+                        ),
+                    ));
+                }
+            };
+            let jettison_mass_kg = ranged(
+                &key("jettison_mass_kg"),
+                f.jettison_mass_kg.unwrap_or(0.0),
+                0.0,
+                false,
+                mass_kg,
+                "kg (the vehicle's mass is the upper bound)",
+            )?;
+            if f.jettison_delay_s.is_some() && f.jettison_mass_kg.is_none() {
+                return Err(ScenarioError::new(
+                    key("jettison_delay_s"),
+                    "does not apply without jettison_mass_kg",
+                ));
+            }
+            jettisoned_kg += jettison_mass_kg;
+            if let (Some(r), DeployTrigger::Altitude(h)) = (f.release_altitude_km, trigger)
+                && km_to_m(r) >= h
+            {
+                return Err(ScenarioError::new(
+                    key("release_altitude_km"),
+                    format!(
+                        "{r} is not below deploy_altitude_km = {}: the parachute would be cut away as it opens",
+                        crate::units::m_to_km(h)
+                    ),
+                ));
+            }
+            parachutes.push(Parachute {
+                name: f
+                    .name
+                    .clone()
+                    .unwrap_or_else(|| format!("parachute {}", i + 1)),
+                drag_area_m2: cd * area_m2,
+                drag_coefficient: cd,
+                trigger,
+                inflation_time_s: ranged(
+                    &key("inflation_time_s"),
+                    f.inflation_time_s.unwrap_or(DEFAULT_INFLATION_TIME_S),
+                    0.0,
+                    false,
+                    600.0,
+                    "s",
+                )?,
+                jettison_mass_kg,
+                jettison_delay_s: ranged(
+                    &key("jettison_delay_s"),
+                    f.jettison_delay_s.unwrap_or(0.0),
+                    0.0,
+                    false,
+                    limits::TIME_S,
+                    "s",
+                )?,
+                release_altitude_m: match f.release_altitude_km {
+                    Some(h) => Some(km_to_m(ranged(
+                        &key("release_altitude_km"),
+                        h,
+                        terrain_km,
+                        true,
+                        start_alt_km,
+                        above_ground,
+                    )?)),
+                    None => None,
+                },
+            });
+        }
+        if jettisoned_kg >= mass_kg {
+            return Err(ScenarioError::new(
+                "parachutes",
+                format!(
+                    "the jettison masses add up to {jettisoned_kg} kg: allowed below vehicle.mass_kg = {mass_kg} kg"
+                ),
+            ));
+        }
+        let engine = match &self.descent_engine {
+            Some(e) => {
+                let engine =
+                    self.descent_engine(e, mass_kg - jettisoned_kg, start_alt_km, terrain_km)?;
+                // A guided descent must be able to sink at the end of its burn.
+                let dry_weight_n = (mass_kg - jettisoned_kg - engine.propellant_kg)
+                    * planet.surface_gravity_m_s2();
+                let smallest_n = engine.min_throttle * engine.max_thrust_n;
+                if matches!(engine.guidance, Guidance::Apollo(_)) && smallest_n > dry_weight_n {
+                    return Err(ScenarioError::new(
+                        "descent_engine.min_throttle",
+                        format!(
+                            "{}: the smallest thrust, {:.1} kN, is more than the dry vehicle's weight on {}, {:.1} kN: it could not descend at the end of the burn (allowed: min_throttle ≤ {:.3})",
+                            engine.min_throttle,
+                            smallest_n / 1e3,
+                            planet.name,
+                            dry_weight_n / 1e3,
+                            dry_weight_n / engine.max_thrust_n
+                        ),
+                    ));
+                }
+                Some(engine)
+            }
+            None => None,
+        };
+        Ok(DescentSystem { parachutes, engine })
+    }
+
+    fn descent_engine(
+        &self,
+        e: &super::file::DescentEngineFile,
+        dry_bound_kg: f64,
+        start_alt_km: f64,
+        terrain_km: f64,
+    ) -> Result<DescentEngine, ScenarioError> {
+        let max_thrust_n = 1000.0
+            * ranged(
+                "descent_engine.thrust_kn",
+                required("descent_engine.thrust_kn", e.thrust_kn, "full thrust in kN")?,
+                0.0,
+                true,
+                1.0e5,
+                "kN",
+            )?;
+        let isp_s = ranged(
+            "descent_engine.isp_s",
+            required("descent_engine.isp_s", e.isp_s, "specific impulse in s")?,
+            0.0,
+            true,
+            1.0e4,
+            "s",
+        )?;
+        let propellant_kg = required(
+            "descent_engine.propellant_kg",
+            e.propellant_kg,
+            "propellant carried in kg",
+        )?;
+        if !(propellant_kg.is_finite() && propellant_kg > 0.0 && propellant_kg < dry_bound_kg) {
+            return Err(ScenarioError::new(
+                "descent_engine.propellant_kg",
+                format!(
+                    "{propellant_kg} is out of range: allowed (0, {dry_bound_kg}) kg (vehicle.mass_kg less the jettison masses: the propellant cannot be more than the vehicle carries)"
+                ),
+            ));
+        }
+        let min_throttle = ranged(
+            "descent_engine.min_throttle",
+            e.min_throttle.unwrap_or(0.0),
+            0.0,
+            false,
+            1.0,
+            "",
+        )?;
+        let max_throttle = ranged(
+            "descent_engine.max_throttle",
+            e.max_throttle.unwrap_or(1.0),
+            0.0,
+            true,
+            1.0,
+            "",
+        )?;
+        if min_throttle > max_throttle {
+            return Err(ScenarioError::new(
+                "descent_engine.min_throttle",
+                format!(
+                    "{min_throttle} is above max_throttle = {max_throttle}: allowed [0, max_throttle]"
+                ),
+            ));
+        }
+        let triggers: Vec<&str> = [
+            ("ignite_altitude_km", e.ignite_altitude_km.is_some()),
+            ("ignite_speed_m_s", e.ignite_speed_m_s.is_some()),
+            ("ignite_throttle", e.ignite_throttle.is_some()),
+        ]
+        .iter()
+        .filter(|(_, set)| *set)
+        .map(|(k, _)| *k)
+        .collect();
+        let ignition = match triggers.as_slice() {
+            [] => Ignition::AtStart,
+            ["ignite_altitude_km"] => Ignition::Altitude(km_to_m(ranged(
+                "descent_engine.ignite_altitude_km",
+                e.ignite_altitude_km.unwrap_or_default(),
+                terrain_km,
+                true,
+                start_alt_km,
+                "km (above the terrain, up to the start altitude)",
+            )?)),
+            ["ignite_speed_m_s"] => Ignition::Speed(ranged(
+                "descent_engine.ignite_speed_m_s",
+                e.ignite_speed_m_s.unwrap_or_default(),
+                0.0,
+                true,
+                1.0e3 * limits::SPEED_KM_S,
+                "m/s",
+            )?),
+            ["ignite_throttle"] => Ignition::RequiredThrottle(ranged(
+                "descent_engine.ignite_throttle",
+                e.ignite_throttle.unwrap_or_default(),
+                0.0,
+                true,
+                max_throttle,
+                "(max_throttle is the upper bound: lit later, the engine could not stop in time)",
+            )?),
+            many => {
+                return Err(ScenarioError::new(
+                    format!("descent_engine.{}", many[1]),
+                    format!(
+                        "the engine has at most one ignition trigger (none: at start); found {}",
+                        many.join(" and ")
+                    ),
+                ));
+            }
+        };
+        let guidance = choice(
+            "descent_engine.guidance",
+            e.guidance.as_deref().unwrap_or("gravity-turn"),
+            &["gravity-turn", "constant-thrust", "apollo"],
+        )?;
+        let gate_keys = [
+            ("gate_altitude_km", e.gate_altitude_km.is_some()),
+            ("gate_speed_m_s", e.gate_speed_m_s.is_some()),
+            ("gate_time_s", e.gate_time_s.is_some()),
+            ("touchdown_speed_m_s", e.touchdown_speed_m_s.is_some()),
+        ];
+        let guidance = if guidance == "apollo" {
+            let touchdown = ranged(
+                "descent_engine.touchdown_speed_m_s",
+                e.touchdown_speed_m_s.unwrap_or(DEFAULT_TOUCHDOWN_SPEED_M_S),
+                0.0,
+                true,
+                3.0,
+                "m/s",
+            )?;
+            // The gate lies below where the engine lights (the start when lit at start).
+            let lit_km = match ignition {
+                Ignition::Altitude(h) => crate::units::m_to_km(h),
+                _ => start_alt_km,
+            };
+            Guidance::Apollo(ApolloTargets {
+                gate_height_m: km_to_m(ranged(
+                    "descent_engine.gate_altitude_km",
+                    e.gate_altitude_km.unwrap_or(DEFAULT_GATE_ALTITUDE_KM),
+                    terrain_km,
+                    true,
+                    lit_km,
+                    "km (above the terrain, below the ignition altitude)",
+                )?) - km_to_m(terrain_km),
+                gate_speed_m_s: ranged(
+                    "descent_engine.gate_speed_m_s",
+                    e.gate_speed_m_s.unwrap_or(DEFAULT_GATE_SPEED_M_S),
+                    touchdown,
+                    false,
+                    200.0,
+                    "m/s (the touchdown speed is the lower bound)",
+                )?,
+                gate_time_s: match e.gate_time_s {
+                    Some(t) => Some(ranged(
+                        "descent_engine.gate_time_s",
+                        t,
+                        10.0,
+                        false,
+                        limits::TIME_S,
+                        "s",
+                    )?),
+                    None => None,
+                },
+                touchdown_speed_m_s: touchdown,
+            })
+        } else {
+            if let Some((k, _)) = gate_keys.iter().find(|(_, set)| *set) {
+                return Err(ScenarioError::new(
+                    format!("descent_engine.{k}"),
+                    format!("applies only to guidance = \"apollo\" (not {guidance:?})"),
+                ));
+            }
+            if guidance == "constant-thrust" {
+                Guidance::ConstantThrust
+            } else {
+                Guidance::GravityTurn
+            }
+        };
+        Ok(DescentEngine {
+            max_thrust_n,
+            min_throttle,
+            max_throttle,
+            isp_s,
+            propellant_kg,
+            ignition,
+            guidance,
+        })
+    }
+}

@@ -1,0 +1,85 @@
+//! Validation of `[dispersions]`: the number of runs, the seed, and one spread per input.
+
+use super::{ScenarioError, ScenarioFile, SpreadFile};
+use crate::dispersion::{Dispersions, MAX_RUNS, Parameter, Spread};
+
+/// Default number of runs of a `[dispersions]` block that gives none.
+pub const DEFAULT_RUNS: usize = 1000;
+
+impl ScenarioFile {
+    /// The Monte Carlo, if the file has `[dispersions]`.
+    pub(super) fn dispersions(&self) -> Result<Option<Dispersions>, ScenarioError> {
+        let Some(d) = &self.dispersions else {
+            return Ok(None);
+        };
+        let runs = d.runs.unwrap_or(DEFAULT_RUNS as u64);
+        if runs == 0 || runs > MAX_RUNS as u64 {
+            return Err(ScenarioError::new(
+                "dispersions.runs",
+                format!("{runs} is out of range: allowed [1, {MAX_RUNS}]"),
+            ));
+        }
+        let given: [(Parameter, Option<SpreadFile>); 12] = [
+            (Parameter::Speed, d.speed_km_s),
+            (Parameter::FlightPath, d.flight_path_deg),
+            (Parameter::Heading, d.heading_deg),
+            (Parameter::Latitude, d.latitude_deg),
+            (Parameter::Longitude, d.longitude_deg),
+            (Parameter::Mass, d.mass_kg),
+            (Parameter::DragCoefficient, d.drag_coefficient_factor),
+            (Parameter::LiftToDrag, d.lift_to_drag),
+            (Parameter::Bank, d.bank_deg),
+            (Parameter::NoseRadius, d.nose_radius_m),
+            (Parameter::DensityFactor, d.density_factor),
+            (Parameter::DensityGradient, d.density_factor_per_100km),
+        ];
+        let mut spreads = Vec::new();
+        for (p, f) in given {
+            let Some(f) = f else { continue };
+            let key = format!("dispersions.{}", p.key());
+            let spread = match (f.normal, f.uniform) {
+                (Some(s), None) => Spread::Normal(check(&format!("{key}.normal"), s, p)?),
+                (None, Some(w)) => Spread::Uniform(check(&format!("{key}.uniform"), w, p)?),
+                (Some(_), Some(_)) => {
+                    return Err(ScenarioError::new(
+                        key,
+                        "give one distribution: { normal = σ } or { uniform = half-width }",
+                    ));
+                }
+                (None, None) => {
+                    return Err(ScenarioError::new(
+                        key,
+                        "missing: { normal = σ } or { uniform = half-width }",
+                    ));
+                }
+            };
+            spreads.push((p, spread));
+        }
+        Ok(Some(Dispersions {
+            runs: runs as usize,
+            seed: d.seed.unwrap_or(1),
+            spreads,
+        }))
+    }
+}
+
+/// A spread's width: finite, ≥ 0, and below a bound that keeps the input meaningful.
+fn check(key: &str, v: f64, p: Parameter) -> Result<f64, ScenarioError> {
+    let max = match p {
+        Parameter::Speed => 5.0,
+        Parameter::FlightPath | Parameter::Heading | Parameter::Latitude => 30.0,
+        Parameter::Longitude | Parameter::Bank => 180.0,
+        Parameter::Mass => 1.0e8,
+        Parameter::DragCoefficient | Parameter::DensityFactor | Parameter::DensityGradient => 1.0,
+        Parameter::LiftToDrag => 3.0,
+        Parameter::NoseRadius => 10.0,
+    };
+    if v.is_finite() && (0.0..=max).contains(&v) {
+        Ok(v)
+    } else {
+        Err(ScenarioError::new(
+            key,
+            format!("{v} is out of range: allowed [0, {max}] (a spread is not negative)"),
+        ))
+    }
+}

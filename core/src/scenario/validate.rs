@@ -1,0 +1,327 @@
+//! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
+//! integrator (the atmosphere and vehicle blocks are in `vehicle_air.rs`).
+
+use super::checks::{DEFAULT_RTOL, RTOL_RANGE, choice, limits, ranged, required};
+use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};
+use crate::gravity::GravityModel;
+use crate::integrate::Method;
+use crate::planet::{self, Planet};
+use crate::propagate::{StopAt, StopConditions};
+use crate::state::SphericalState;
+use crate::units::{deg_to_rad, km_to_m};
+use crate::world::{PlanetModel, World};
+
+impl ScenarioFile {
+    /// Validates the file into a [`Scenario`].
+    pub fn validate(&self, read_file: Option<FileReader<'_>>) -> Result<Scenario, ScenarioError> {
+        let planet_id = self.planet.as_deref().unwrap_or("earth");
+        let planet: &Planet = planet::by_id(planet_id).ok_or_else(|| {
+            ScenarioError::new(
+                "planet",
+                format!(
+                    "unknown planet {planet_id:?} (allowed: {})",
+                    planet::PLANETS.map(|p| p.id).join(", ")
+                ),
+            )
+        })?;
+        let model = match choice(
+            "model",
+            self.model.as_deref().unwrap_or("rotating"),
+            &["rotating", "non-rotating", "flat"],
+        )? {
+            "rotating" => PlanetModel::Rotating,
+            "non-rotating" => PlanetModel::NonRotating,
+            _ => PlanetModel::Flat,
+        };
+        let gravity = match choice(
+            "gravity",
+            self.gravity.as_deref().unwrap_or("inverse-square"),
+            &["none", "constant", "inverse-square", "j2"],
+        )? {
+            "none" => GravityModel::None,
+            "constant" => GravityModel::Constant,
+            "inverse-square" => GravityModel::InverseSquare,
+            _ => GravityModel::J2,
+        };
+        let atmosphere = self.atmosphere(planet, read_file)?;
+
+        let st = self.start.as_ref().ok_or_else(|| {
+            ScenarioError::new(
+                "start",
+                "missing block [start] (altitude_km, speed_km_s, flight_path_deg, …)",
+            )
+        })?;
+        let alt_km = ranged(
+            "start.altitude_km",
+            required("start.altitude_km", st.altitude_km, "start altitude in km")?,
+            0.0,
+            false,
+            limits::ALTITUDE_KM,
+            "km",
+        )?;
+        // A launch vehicle may start from rest; anything else needs a speed for its 1/V terms.
+        let min_speed_km_s = if self.stages.is_some() { 0.0 } else { 0.001 };
+        let speed_km_s = ranged(
+            "start.speed_km_s",
+            required(
+                "start.speed_km_s",
+                st.speed_km_s,
+                "planet-relative speed in km/s",
+            )?,
+            min_speed_km_s,
+            false,
+            limits::SPEED_KM_S,
+            "km/s",
+        )?;
+        let gamma_deg = ranged(
+            "start.flight_path_deg",
+            required(
+                "start.flight_path_deg",
+                st.flight_path_deg,
+                "flight-path angle in degrees",
+            )?,
+            -90.0,
+            false,
+            90.0,
+            "deg",
+        )?;
+        let heading_deg = ranged(
+            "start.heading_deg",
+            st.heading_deg.unwrap_or(90.0),
+            -360.0,
+            false,
+            360.0,
+            "deg",
+        )?;
+        let lat_deg = ranged(
+            "start.latitude_deg",
+            st.latitude_deg.unwrap_or(0.0),
+            -90.0,
+            false,
+            90.0,
+            "deg",
+        )?;
+        let lon_deg = ranged(
+            "start.longitude_deg",
+            st.longitude_deg.unwrap_or(0.0),
+            -360.0,
+            false,
+            360.0,
+            "deg",
+        )?;
+
+        let frame = match choice(
+            "start.frame",
+            st.frame.as_deref().unwrap_or("planet-relative"),
+            &["planet-relative", "inertial"],
+        )? {
+            "inertial" => StartFrame::Inertial,
+            _ => StartFrame::PlanetRelative,
+        };
+
+        let terrain_km_given = self
+            .stop
+            .as_ref()
+            .and_then(|s| s.terrain_altitude_km)
+            .unwrap_or(0.0);
+        let from_pad = speed_km_s == 0.0 && alt_km <= terrain_km_given;
+        if speed_km_s == 0.0 && gamma_deg <= 0.0 {
+            return Err(ScenarioError::new(
+                "start.flight_path_deg",
+                format!("{gamma_deg} from rest: a launch starts upwards, allowed (0, 90] deg"),
+            ));
+        }
+        let ascent = self.ascent(&super::ascent::AscentContext {
+            surface_pressure_pa: atmosphere.at(km_to_m(terrain_km_given)).pressure_pa,
+            start_gravity_m_s2: crate::gravity::local(
+                gravity,
+                planet,
+                planet.radius_m + km_to_m(alt_km),
+                deg_to_rad(lat_deg),
+            )
+            .down_m_s2,
+            from_pad,
+            start_flight_path_rad: deg_to_rad(gamma_deg),
+        })?;
+        let vehicle = self.vehicle(ascent.as_ref().map(|a| a.liftoff_mass_kg()))?;
+        let mut start = SphericalState {
+            r_m: planet.radius_m + km_to_m(alt_km),
+            lon_rad: deg_to_rad(lon_deg),
+            lat_rad: deg_to_rad(lat_deg),
+            speed_m_s: km_to_m(speed_km_s),
+            flight_path_rad: deg_to_rad(gamma_deg),
+            heading_rad: deg_to_rad(heading_deg),
+            mass_kg: vehicle.mass_kg,
+            heat_load_j_m2: 0.0,
+        };
+        let terrain_km = ranged(
+            "stop.terrain_altitude_km",
+            self.stop
+                .as_ref()
+                .and_then(|s| s.terrain_altitude_km)
+                .unwrap_or(0.0),
+            0.0,
+            false,
+            10.0_f64.min(alt_km),
+            "km (and below the start altitude)",
+        )?;
+        let descent = self.descent(vehicle.mass_kg, alt_km, terrain_km, planet)?;
+        let lands = !descent.is_empty();
+        let world = World {
+            planet: planet.clone(),
+            model,
+            gravity,
+            atmosphere,
+            vehicle,
+            engine: None,
+            descent,
+            ascent,
+            density_scale: Default::default(),
+            terrain_altitude_m: km_to_m(terrain_km),
+        };
+        if frame == StartFrame::Inertial {
+            // The published inertial state, seen from the atmosphere that turns with the planet
+            // (the model's ω: zero for the non-rotating and flat models).
+            let rel = start.relative_velocity().inertial_to_relative(
+                start.r_m,
+                start.lat_rad,
+                world.omega_rad_s(),
+            );
+            if rel.speed_m_s < 1.0 {
+                return Err(ScenarioError::new(
+                    "start.speed_km_s",
+                    "the inertial velocity equals the planet's surface velocity: the planet-relative speed is below 1 m/s",
+                ));
+            }
+            start.speed_m_s = rel.speed_m_s;
+            start.flight_path_rad = rel.flight_path_rad;
+            start.heading_rad = rel.heading_rad;
+        }
+        let stop = self.stop(alt_km, speed_km_s, lands)?;
+        let method = self.method()?;
+        Ok(Scenario {
+            name: self.name.clone().unwrap_or_else(|| "unnamed".into()),
+            description: self.description.clone().unwrap_or_default(),
+            world,
+            start,
+            start_frame: frame,
+            stop,
+            method,
+            dispersions: self.dispersions()?,
+        })
+    }
+
+    fn stop(
+        &self,
+        start_alt_km: f64,
+        start_speed_km_s: f64,
+        has_descent_system: bool,
+    ) -> Result<StopConditions, ScenarioError> {
+        let s = self.stop.clone().unwrap_or_default();
+        // `altitude_km = 0` flies to the ground: the surface event ends it as a touchdown.
+        let altitude_m = match s.altitude_km {
+            Some(0.0) => None,
+            Some(h) => Some(km_to_m(ranged(
+                "stop.altitude_km",
+                h,
+                0.0,
+                false,
+                start_alt_km,
+                "km (the start altitude is the upper bound)",
+            )?)),
+            None => None,
+        };
+        let speed_m_s = match s.speed_km_s {
+            Some(v) => Some(km_to_m(ranged(
+                "stop.speed_km_s",
+                v,
+                0.0,
+                true,
+                start_speed_km_s,
+                "km/s (the start speed is the upper bound)",
+            )?)),
+            None => None,
+        };
+        let time_s = ranged(
+            "stop.time_s",
+            s.time_s.unwrap_or(10_800.0),
+            0.0,
+            true,
+            limits::TIME_S,
+            "s",
+        )?;
+        let max_steps = s.max_steps.unwrap_or(200_000);
+        if !(1..=100_000_000).contains(&max_steps) {
+            return Err(ScenarioError::new(
+                "stop.max_steps",
+                format!("{max_steps} is out of range: allowed [1, 100000000]"),
+            ));
+        }
+        Ok(StopConditions {
+            altitude_m,
+            speed_m_s,
+            time_s,
+            max_steps: max_steps as usize,
+            skip_out: s.skip_out.unwrap_or(true),
+            lands: has_descent_system || s.altitude_km == Some(0.0),
+            quasi_steady_descent: self
+                .integrator
+                .as_ref()
+                .and_then(|i| i.terminal_descent)
+                .unwrap_or(true),
+            at: match s.at.as_deref() {
+                None => None,
+                Some(a) => Some(match choice("stop.at", a, &["orbit", "apogee"])? {
+                    "orbit" => StopAt::Orbit,
+                    _ => StopAt::Apogee,
+                }),
+            },
+        })
+    }
+
+    fn method(&self) -> Result<Method, ScenarioError> {
+        let i = self.integrator.clone().unwrap_or_default();
+        let m = choice(
+            "integrator.method",
+            i.method.as_deref().unwrap_or("dopri5"),
+            &["dopri5", "rk4"],
+        )?;
+        Ok(if m == "rk4" {
+            if i.rtol.is_some() {
+                return Err(ScenarioError::new(
+                    "integrator.rtol",
+                    "does not apply to method = \"rk4\" (a fixed step: set step_s)",
+                ));
+            }
+            Method::Rk4 {
+                step_s: ranged(
+                    "integrator.step_s",
+                    i.step_s.unwrap_or(0.1),
+                    0.0,
+                    true,
+                    1.0e4,
+                    "s",
+                )?,
+            }
+        } else {
+            Method::DormandPrince {
+                rtol: ranged(
+                    "integrator.rtol",
+                    i.rtol.unwrap_or(DEFAULT_RTOL),
+                    RTOL_RANGE[0],
+                    false,
+                    RTOL_RANGE[1],
+                    "",
+                )?,
+                max_step_s: ranged(
+                    "integrator.step_s",
+                    i.step_s.unwrap_or(30.0),
+                    0.0,
+                    true,
+                    1.0e5,
+                    "s",
+                )?,
+            }
+        })
+    }
+}

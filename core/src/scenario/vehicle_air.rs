@@ -1,0 +1,358 @@
+//! Validation of the `[atmosphere]` and `[vehicle]` blocks.
+
+use super::checks::{DEFAULT_EMISSIVITY, choice, limits, ranged, required, schedule};
+use super::{FileReader, ScenarioError, ScenarioFile};
+use crate::atmosphere::{Atmosphere, AtmosphereTable, Exponential, builtin_table};
+use crate::planet::Planet;
+use crate::units::{deg_to_rad, km_to_m};
+use crate::vehicle::{Bank, Drag, Schedule, Vehicle};
+
+impl ScenarioFile {
+    pub(super) fn atmosphere(
+        &self,
+        planet: &Planet,
+        read_file: Option<FileReader<'_>>,
+    ) -> Result<Atmosphere, ScenarioError> {
+        let default_kind = match planet.id {
+            "earth" => "us76",
+            "moon" => "none",
+            "jupiter" => "exponential",
+            _ => "table",
+        };
+        let a = self.atmosphere.clone().unwrap_or_default();
+        let kind = choice(
+            "atmosphere.kind",
+            a.kind.as_deref().unwrap_or(default_kind),
+            &["none", "exponential", "us76", "table"],
+        )?;
+        let only = |allowed: &[&str]| -> Result<(), ScenarioError> {
+            let given = [
+                ("surface_density_kg_m3", a.surface_density_kg_m3.is_some()),
+                ("scale_height_km", a.scale_height_km.is_some()),
+                ("table", a.table.is_some()),
+                ("file", a.file.is_some()),
+            ];
+            match given.iter().find(|(k, set)| *set && !allowed.contains(k)) {
+                Some((k, _)) => Err(ScenarioError::new(
+                    format!("atmosphere.{k}"),
+                    format!("does not apply to kind = {kind:?}"),
+                )),
+                None => Ok(()),
+            }
+        };
+        Ok(match kind {
+            "none" => {
+                only(&[])?;
+                Atmosphere::None
+            }
+            "us76" => {
+                only(&[])?;
+                if planet.id != "earth" {
+                    return Err(ScenarioError::new(
+                        "atmosphere.kind",
+                        format!(
+                            "\"us76\" is Earth's atmosphere, not {}'s (allowed for {}: none, exponential, table)",
+                            planet.name, planet.name
+                        ),
+                    ));
+                }
+                Atmosphere::Us76
+            }
+            "exponential" => {
+                only(&["surface_density_kg_m3", "scale_height_km"])?;
+                if !planet.has_atmosphere()
+                    && (a.surface_density_kg_m3.is_none() || a.scale_height_km.is_none())
+                {
+                    return Err(ScenarioError::new(
+                        "atmosphere.surface_density_kg_m3",
+                        format!(
+                            "{} has no default atmosphere: give surface_density_kg_m3 and scale_height_km",
+                            planet.name
+                        ),
+                    ));
+                }
+                let rho0 = ranged(
+                    "atmosphere.surface_density_kg_m3",
+                    a.surface_density_kg_m3
+                        .unwrap_or(planet.exp_surface_density_kg_m3),
+                    0.0,
+                    true,
+                    1.0e4,
+                    "kg/m3",
+                )?;
+                let h_km = ranged(
+                    "atmosphere.scale_height_km",
+                    a.scale_height_km
+                        .unwrap_or(planet.exp_scale_height_m / 1000.0),
+                    0.0,
+                    true,
+                    1.0e3,
+                    "km",
+                )?;
+                let (gas, gamma) = if planet.gas_constant_j_kg_k > 0.0 {
+                    (planet.gas_constant_j_kg_k, planet.heat_capacity_ratio)
+                } else {
+                    (287.053, 1.4)
+                };
+                Atmosphere::Exponential(Exponential::new(
+                    rho0,
+                    km_to_m(h_km),
+                    planet.surface_gravity_m_s2(),
+                    gas,
+                    gamma,
+                ))
+            }
+            _ => {
+                only(&["table", "file"])?;
+                let table = match (&a.table, &a.file) {
+                    (Some(_), Some(_)) => {
+                        return Err(ScenarioError::new(
+                            "atmosphere.file",
+                            "give either table or file, not both",
+                        ));
+                    }
+                    (None, Some(path)) => {
+                        let reader = read_file.ok_or_else(|| {
+                            ScenarioError::new(
+                                "atmosphere.file",
+                                "files cannot be read here; use a built-in table",
+                            )
+                        })?;
+                        let text = reader(path).map_err(|e| {
+                            ScenarioError::new("atmosphere.file", format!("{path:?}: {e}"))
+                        })?;
+                        AtmosphereTable::parse(&text).map_err(|e| {
+                            ScenarioError::new("atmosphere.file", format!("{path:?}: {e}"))
+                        })?
+                    }
+                    (t, None) => {
+                        let default = match planet.id {
+                            "earth" => "earth-gram",
+                            "mars" => "mars-gram",
+                            "venus" => "venus-gram",
+                            "titan" => "titan-gram",
+                            _ => {
+                                return Err(ScenarioError::new(
+                                    "atmosphere.table",
+                                    format!(
+                                        "{} has no built-in table (allowed kinds: none, exponential)",
+                                        planet.name
+                                    ),
+                                ));
+                            }
+                        };
+                        let name = t.as_deref().unwrap_or(default);
+                        builtin_table(name).ok_or_else(|| {
+                            ScenarioError::new(
+                                "atmosphere.table",
+                                format!(
+                                    "unknown table {name:?} (allowed: {})",
+                                    crate::atmosphere::BUILTIN_TABLES.join(", ")
+                                ),
+                            )
+                        })?
+                    }
+                };
+                Atmosphere::Table(table)
+            }
+        })
+    }
+
+    /// The vehicle; `stages_mass_kg` is a launch vehicle's lift-off mass, which stands in for
+    /// `mass_kg` (already checked against it).
+    pub(super) fn vehicle(&self, stages_mass_kg: Option<f64>) -> Result<Vehicle, ScenarioError> {
+        let v = self.vehicle.as_ref().ok_or_else(|| {
+            ScenarioError::new(
+                "vehicle",
+                "missing block [vehicle] (mass_kg, reference_area_m2, drag_coefficient, …)",
+            )
+        })?;
+        let mass = match stages_mass_kg {
+            Some(m) => m,
+            None => ranged(
+                "vehicle.mass_kg",
+                required("vehicle.mass_kg", v.mass_kg, "mass in kg")?,
+                limits::MIN_MASS_KG,
+                false,
+                limits::MASS_KG,
+                "kg",
+            )?,
+        };
+        let area = match (v.reference_area_m2, v.diameter_m) {
+            (Some(_), Some(_)) => {
+                return Err(ScenarioError::new(
+                    "vehicle.diameter_m",
+                    "give either reference_area_m2 or diameter_m, not both",
+                ));
+            }
+            (Some(a), None) => Some(ranged(
+                "vehicle.reference_area_m2",
+                a,
+                limits::MIN_AREA_M2,
+                false,
+                limits::AREA_M2,
+                "m2",
+            )?),
+            (None, Some(d)) => Some(
+                std::f64::consts::PI / 4.0
+                    * ranged(
+                        "vehicle.diameter_m",
+                        d,
+                        limits::MIN_DIAMETER_M,
+                        false,
+                        100.0,
+                        "m",
+                    )?
+                    .powi(2),
+            ),
+            (None, None) => None,
+        };
+        let given = [
+            v.drag_coefficient.is_some(),
+            v.ballistic_coefficient_kg_m2.is_some(),
+            v.drag_mach_table.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(ScenarioError::new(
+                "vehicle.drag_coefficient",
+                "give one of drag_coefficient, ballistic_coefficient_kg_m2, drag_mach_table",
+            ));
+        }
+        let (area, drag) = if let Some(beta) = v.ballistic_coefficient_kg_m2 {
+            let beta = ranged(
+                "vehicle.ballistic_coefficient_kg_m2",
+                beta,
+                limits::MIN_BALLISTIC_KG_M2,
+                false,
+                1.0e6,
+                "kg/m2",
+            )?;
+            // β = m/(C_D S): with no area given, S = 1 m² carries C_D = m/β.
+            let s = area.unwrap_or(1.0);
+            let cd = mass / (beta * s);
+            (s, Drag::Constant(cd))
+        } else {
+            let s = area.ok_or_else(|| {
+                ScenarioError::new(
+                    "vehicle.reference_area_m2",
+                    "missing: reference area in m2 (or diameter_m, or ballistic_coefficient_kg_m2)",
+                )
+            })?;
+            let drag = if let Some(t) = &v.drag_mach_table {
+                let pts = schedule(
+                    "vehicle.drag_mach_table",
+                    t,
+                    (0.0, 100.0, ""),
+                    (1e-6, 10.0, ""),
+                )?;
+                Drag::MachTable(
+                    Schedule::new(&pts)
+                        .map_err(|e| ScenarioError::new("vehicle.drag_mach_table", e))?,
+                )
+            } else {
+                let cd = required(
+                    "vehicle.drag_coefficient",
+                    v.drag_coefficient,
+                    "drag coefficient (or ballistic_coefficient_kg_m2, or drag_mach_table)",
+                )?;
+                Drag::Constant(ranged("vehicle.drag_coefficient", cd, 0.0, true, 10.0, "")?)
+            };
+            (s, drag)
+        };
+        let ld = ranged(
+            "vehicle.lift_to_drag",
+            v.lift_to_drag.unwrap_or(0.0),
+            -5.0,
+            false,
+            5.0,
+            "",
+        )?;
+        let bank_given = [
+            v.bank_deg.is_some(),
+            v.bank_schedule_time.is_some(),
+            v.bank_schedule_speed.is_some(),
+        ];
+        if bank_given.iter().filter(|g| **g).count() > 1 {
+            return Err(ScenarioError::new(
+                "vehicle.bank_deg",
+                "give one of bank_deg, bank_schedule_time, bank_schedule_speed",
+            ));
+        }
+        let to_rad = |pts: Vec<(f64, f64)>, x_si: f64| -> Vec<(f64, f64)> {
+            pts.into_iter()
+                .map(|(x, y)| (x * x_si, deg_to_rad(y)))
+                .collect()
+        };
+        let bank = if let Some(t) = &v.bank_schedule_time {
+            let pts = schedule(
+                "vehicle.bank_schedule_time",
+                t,
+                (0.0, limits::TIME_S, "s"),
+                (-180.0, 180.0, "deg"),
+            )?;
+            Bank::ByTime(
+                Schedule::new(&to_rad(pts, 1.0))
+                    .map_err(|e| ScenarioError::new("vehicle.bank_schedule_time", e))?,
+            )
+        } else if let Some(t) = &v.bank_schedule_speed {
+            let pts = schedule(
+                "vehicle.bank_schedule_speed",
+                t,
+                (0.0, limits::SPEED_KM_S, "km/s"),
+                (-180.0, 180.0, "deg"),
+            )?;
+            Bank::BySpeed(
+                Schedule::new(&to_rad(pts, 1000.0))
+                    .map_err(|e| ScenarioError::new("vehicle.bank_schedule_speed", e))?,
+            )
+        } else {
+            Bank::Constant(deg_to_rad(ranged(
+                "vehicle.bank_deg",
+                v.bank_deg.unwrap_or(0.0),
+                -180.0,
+                false,
+                180.0,
+                "deg",
+            )?))
+        };
+        // Physical lower bounds: the heat flux grows as 1/√R_n and the wall temperature as
+        // ε^(−1/4), so a 1e-320 m nose or emissivity wrote an infinite flux or temperature.
+        let nose = ranged(
+            "vehicle.nose_radius_m",
+            v.nose_radius_m.unwrap_or(1.0),
+            1e-3,
+            false,
+            100.0,
+            "m",
+        )?;
+        let emissivity = ranged(
+            "vehicle.emissivity",
+            v.emissivity.unwrap_or(DEFAULT_EMISSIVITY),
+            0.01,
+            false,
+            1.0,
+            "",
+        )?;
+        let under_canopy = match v.drag_area_under_canopy_m2 {
+            Some(a) => Some(ranged(
+                "vehicle.drag_area_under_canopy_m2",
+                a,
+                0.0,
+                false,
+                limits::AREA_M2,
+                "m²",
+            )?),
+            None => None,
+        };
+        Ok(Vehicle {
+            emissivity,
+            drag_area_under_canopy_m2: under_canopy,
+            mass_kg: mass,
+            reference_area_m2: area,
+            drag,
+            lift_to_drag: ld,
+            bank,
+            nose_radius_m: nose,
+        })
+    }
+}
