@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 preset="${1:-fire-ii}"
 n="${2:-21}"
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind)" >&2; exit 1; }
-cargo build -q --release --example propagate_loop
+cargo build -q --release -p edla-core --example propagate_loop
 bin="${CARGO_TARGET_DIR:-target}/release/examples/propagate_loop"
 count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$preset" "$1" 2>&1 \

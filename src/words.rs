@@ -224,3 +224,17 @@ pub fn comparison_json(cmp: &Comparison) -> serde_json::Value {
         })).collect::<Vec<_>>(),
     })
 }
+
+/// Text as one printed line: control characters (a newline in a file name given on the
+/// command line, or in a page address's parameter) written as escapes.
+pub fn one_line(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}

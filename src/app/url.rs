@@ -245,10 +245,10 @@ pub fn state_from_query(query: &str) -> AppState {
 /// The longest notice shown (characters): a parameter's echoed value is cut there.
 const NOTICE_MAX_CHARS: usize = 400;
 
-/// A notice as the page shows it: one line ([`crate::cli::one_line`]) of at most
+/// A notice as the page shows it: one line ([`crate::words::one_line`]) of at most
 /// [`NOTICE_MAX_CHARS`] characters.
 fn one_line_notice(n: &str) -> String {
-    let line = crate::cli::one_line(n);
+    let line = crate::words::one_line(n);
     match line.char_indices().nth(NOTICE_MAX_CHARS) {
         Some((cut, _)) => format!("{}…", &line[..cut]),
         None => line,

@@ -109,19 +109,7 @@ impl CliError {
     }
 }
 
-/// Text as one printed line: control characters (a newline in a file name given on the
-/// command line, or in a page address's parameter) written as escapes.
-pub fn one_line(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
-    }
-    out
-}
+pub use crate::words::one_line;
 
 impl ScenarioSource {
     /// Loads and validates the scenario.

@@ -1,0 +1,201 @@
+//! The app flies what the command line flies: an untouched preset (an inertial entry state, a
+//! bank schedule) gives the bit-identical trajectory, a moved slider replaces only its own value,
+//! and the new overlays, plots and the closed form come through the address.
+
+use edla::app::AppState;
+use edla::app::inputs::Input;
+use edla::app::url::{query_of, state_from_query};
+use edla::render::plots::PlotKind;
+use edla::sim::preset;
+
+/// The digest compares every sample's bits: the app's run of an untouched preset is the CLI's.
+#[test]
+fn untouched_presets_fly_as_on_the_command_line() {
+    for id in ["stardust", "shuttle", "apollo", "msl", "huygens"] {
+        let app = AppState::new(id);
+        let cli = preset(id).unwrap().scenario().run();
+        assert_eq!(app.current.digest(), cli.digest(), "{id}");
+    }
+}
+
+/// Moving the speed slider of an inertial-frame preset sets the planet-relative speed the
+/// slider shows (it is not converted a second time), keeping the relative heading; the bank
+/// slider replaces a schedule with a constant bank.
+#[test]
+fn moved_sliders_replace_only_their_values() {
+    let mut s = AppState::new("stardust");
+    let heading = s.scenario.start.heading_rad;
+    s.set_input(Input::Speed, 12.0);
+    s.resimulate(false);
+    assert!(s.error.is_none(), "{:?}", s.error);
+    assert!((s.scenario.start.speed_m_s - 12_000.0).abs() < 1e-9);
+    assert!((s.scenario.start.heading_rad - heading).abs() < 1e-12);
+
+    let mut sh = AppState::new("shuttle");
+    assert!(matches!(
+        sh.scenario.world.vehicle.bank,
+        edla::sim::vehicle::Bank::ByTime(_)
+    ));
+    sh.set_input(Input::Bank, 40.0);
+    sh.resimulate(false);
+    assert_eq!(
+        sh.scenario.world.vehicle.bank,
+        edla::sim::vehicle::Bank::Constant(40f64.to_radians())
+    );
+}
+
+/// `glide=1` overlays the other side of gliding against ballistic; `plots=` and `theory=0` set
+/// the figure; all three are written back into the share link.
+#[test]
+fn glide_overlay_plots_and_theory_in_the_address() {
+    let s = state_from_query("preset=soyuz&glide=1&models=0&plots=deceleration,terms&theory=0");
+    assert!(s.notices.is_empty(), "{:?}", s.notices);
+    assert_eq!(s.variants.len(), 1);
+    assert_eq!(s.variants[0].0, "ballistic (L/D = 0)");
+    assert_eq!(s.plots, vec![PlotKind::Deceleration, PlotKind::Terms]);
+    assert!(!s.theory);
+    assert_eq!(s.figure.plots.len(), 2);
+    let q = query_of(&s);
+    for part in [
+        "glide=1",
+        "models=0",
+        "plots=deceleration,terms",
+        "theory=0",
+    ] {
+        assert!(q.contains(part), "{q}");
+    }
+    // The theory is on by default and overlays the closed form (a dotted curve more).
+    let on = state_from_query("preset=soyuz-ballistic&models=0");
+    assert!(on.theory);
+    assert_eq!(on.figure.plots[1].curves.len(), 2);
+    let bad = state_from_query("preset=soyuz&plots=deceleration,nope");
+    assert!(
+        bad.notices
+            .iter()
+            .any(|n| n.contains("nope") && n.contains("terms"))
+    );
+}
+
+/// The ascent sliders: the payload replaces the file's; the thrust-to-weight slider scales the
+/// first stage so that the lift-off T/W is the slider's, burning the same propellant (a burn
+/// time shrinks); the kick sets the pitch-over angle; all three travel in the address. The
+/// untouched preset flies as on the command line.
+#[test]
+fn ascent_sliders_change_payload_thrust_and_kick() {
+    let app = AppState::new("falcon9");
+    let cli = preset("falcon9").unwrap().scenario().run();
+    assert_eq!(app.current.digest(), cli.digest());
+    let mut s = AppState::new("falcon9");
+    let burned0 = s.scenario.world.ascent.as_ref().unwrap().stages[0].propellant_burned_kg();
+    s.set_input(Input::ThrustToWeight, 1.6);
+    s.set_input(Input::Payload, 5000.0);
+    s.set_input(Input::PitchOverKick, 1.5);
+    s.resimulate(false);
+    assert!(s.error.is_none(), "{:?}", s.error);
+    let a = s.scenario.world.ascent.as_ref().unwrap();
+    assert_eq!(a.payload_kg, 5000.0);
+    let tw = a.stages[0].thrust_n(s.scenario.surface_pressure_pa())
+        / (a.liftoff_mass_kg() * s.scenario.start_gravity_m_s2());
+    assert!((tw - 1.6).abs() < 1e-9, "T/W {tw}");
+    assert!((a.stages[0].propellant_burned_kg() - burned0).abs() < 1e-6 * burned0);
+    match a.guidance.lower {
+        edla::sim::ascent::LowerGuidance::GravityTurn {
+            flight_path_rad: Some(g),
+            ..
+        } => assert!((g.to_degrees() - 88.5).abs() < 1e-9),
+        _ => panic!("gravity turn expected"),
+    }
+    let q = query_of(&s);
+    for k in [
+        "payload_kg=5000",
+        "liftoff_thrust_to_weight=1.6",
+        "pitch_over_kick_deg=1.5",
+    ] {
+        assert!(q.contains(k), "{q}");
+    }
+    let back = state_from_query(&q);
+    assert!(back.notices.is_empty(), "{:?}", back.notices);
+    assert_eq!(back.current.digest(), s.current.digest());
+    // An entry slider in an ascent's address is reported and ignored.
+    let other = state_from_query("preset=falcon9&speed_km_s=7");
+    assert!(
+        other.notices.iter().any(|n| n.contains("speed_km_s")),
+        "{:?}",
+        other.notices
+    );
+}
+
+/// The app's Monte Carlo flies runs in slices (per frame in the window, between frames in the
+/// page) and gets the command line's runs (the same streams), shows the Monte Carlo figure when
+/// done, travels in the address as `mc=N`, and a moved slider goes back to the single run.
+#[test]
+fn monte_carlo_in_slices_matches_the_command_line() {
+    use edla::render::plots::PlotKind;
+    let mut s = AppState::new("fire-ii");
+    s.start_monte_carlo(30);
+    let mut slices = 0;
+    while s.step_monte_carlo(1.0) {
+        slices += 1;
+        assert!(slices < 1000, "never finished");
+    }
+    let run = s.monte_carlo.as_ref().unwrap();
+    assert!(run.done());
+    let cli = run.mc.runs(0..30);
+    assert_eq!(run.results, cli);
+    assert_eq!(s.figure.plots[0].kind, PlotKind::McFootprint);
+    assert!(query_of(&s).contains("mc=30"));
+    let back = state_from_query(&query_of(&s));
+    assert!(back.monte_carlo.is_some(), "mc= starts one");
+    s.set_input(Input::FlightPath, -14.0);
+    s.resimulate(false);
+    assert!(s.monte_carlo.is_none());
+    assert_ne!(s.figure.plots[0].kind, PlotKind::McFootprint);
+    let bad = state_from_query("preset=fire-ii&mc=3");
+    assert!(
+        bad.notices.iter().any(|n| n.contains("mc=")),
+        "{:?}",
+        bad.notices
+    );
+}
+
+/// The page's Monte Carlo pacing: after a frame, the runs fly as long as that frame took to
+/// draw (at least 100 ms, at most 0.5 s) before the next progress frame is asked for, so a slow
+/// rasterizer gets half the time and not all of it; a pause with no frame drawn (input, a
+/// timer) changes nothing.
+#[test]
+fn monte_carlo_between_frames_asks_for_a_frame_when_the_runs_have_had_as_long() {
+    use edla::app::montecarlo::{BetweenFrames, PROGRESS_MAX_MS, PROGRESS_MIN_MS};
+    // Slices of 20 ms until a frame is asked for, after a frame that took `frame_ms`.
+    let slices_until_frame = |frame_ms: f64, pause_without_frame_ms: f64| {
+        let mut p = BetweenFrames::default();
+        let mut n = 1;
+        let mut asked = p.after_slice(true, frame_ms, 20.0);
+        while !asked {
+            asked = p.after_slice(false, pause_without_frame_ms, 20.0);
+            n += 1;
+            assert!(n < 1000, "never asks for a frame");
+        }
+        n
+    };
+    assert_eq!(
+        slices_until_frame(10.0, 0.0),
+        (PROGRESS_MIN_MS / 20.0) as usize
+    );
+    assert_eq!(slices_until_frame(500.0, 0.0), 25);
+    assert_eq!(
+        slices_until_frame(5000.0, 0.0),
+        (PROGRESS_MAX_MS / 20.0) as usize
+    );
+    assert_eq!(
+        slices_until_frame(500.0, 300.0),
+        25,
+        "a pause without a frame"
+    );
+    // After asking, the count starts again: the next frame is due after as many slices.
+    let mut p = BetweenFrames::default();
+    let asks: Vec<bool> = (0..12)
+        .map(|i| p.after_slice(i == 0, 100.0, 20.0))
+        .collect();
+    assert_eq!(asks.iter().filter(|a| **a).count(), 2, "{asks:?}");
+    assert!(asks[4] && asks[9], "{asks:?}");
+}
