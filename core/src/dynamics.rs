@@ -152,10 +152,9 @@ impl World {
             Formulation::Terminal { .. } => self.terminal_state(cfg, t_s, y),
         };
         let k = self.kinematics(t_s, &state, state.flight_path_rad.dsin());
-        let mut conditions = self.conditions(cfg, &k);
-        if matches!(f, Formulation::Spherical | Formulation::Cartesian) {
-            self.steer_yaw(cfg, &state, &mut conditions);
-        }
+        // The spherical and Cartesian forms carry the heading that the yaw steering needs.
+        let oriented = matches!(f, Formulation::Spherical | Formulation::Cartesian);
+        let conditions = self.conditions_oriented(cfg, &k, oriented.then_some(&state));
         Observation::new(self, t_s, state, conditions)
     }
 
@@ -194,8 +193,7 @@ impl World {
         let s = SphericalState::from_vector(y);
         let (r, v) = (s.r_m, s.speed_m_s);
         let (sg, cg) = s.flight_path_rad.dsin_cos();
-        let mut c = self.conditions(cfg, &self.kinematics(t_s, &s, sg));
-        self.steer_yaw(cfg, &s, &mut c);
+        let c = self.conditions_oriented(cfg, &self.kinematics(t_s, &s, sg), Some(&s));
         let g = gravity::local(self.gravity, &self.planet, r, s.lat_rad);
         let w = self.omega_rad_s();
         let (sp, cp) = s.lat_rad.dsin_cos();
@@ -312,32 +310,6 @@ impl World {
         }
     }
 
-    /// Yaw steering of a launch vehicle: the thrust's sideways part that keeps the ground track
-    /// a great circle (ψ̇ = V cos γ sin ψ tan φ / r), cancelling the Coriolis, centrifugal and
-    /// J2 terms of the ψ equation: T_s/m = 2ωV (sin γ cos φ cos ψ − cos γ sin φ)
-    /// − ω² r sin φ cos φ sin ψ + g_n sin ψ; the thrust's other parts shrink to keep |T|.
-    fn steer_yaw(&self, cfg: &Configuration, s: &SphericalState, c: &mut FlightConditions) {
-        if self.ascent.is_none()
-            || !cfg.ascent.burning
-            || c.thrust_m_s2 <= 0.0
-            || self.model == PlanetModel::Flat
-        {
-            return;
-        }
-        let w = self.omega_rad_s();
-        let g = gravity::local(self.gravity, &self.planet, s.r_m, s.lat_rad);
-        let (sg, cg) = s.flight_path_rad.dsin_cos();
-        let (sp, cp) = s.lat_rad.dsin_cos();
-        let (ss, cs) = s.heading_rad.dsin_cos();
-        let need = 2.0 * w * s.speed_m_s * (sg * cp * cs - cg * sp) - w * w * s.r_m * sp * cp * ss
-            + g.north_m_s2 * ss;
-        let side = (need / c.thrust_m_s2).clamp(-1.0, 1.0);
-        let keep = (1.0 - side * side).sqrt();
-        c.thrust_along_m_s2 *= keep;
-        c.thrust_normal_m_s2 *= keep;
-        c.thrust_side_m_s2 = side * c.thrust_m_s2;
-    }
-
     /// The inertial horizontal speed (m/s) of a planet-relative state: the relative velocity's
     /// horizontal part plus the surface's speed ω r cos φ eastwards (none on a flat planet).
     pub fn inertial_horizontal_speed_m_s(&self, s: &SphericalState) -> f64 {
@@ -440,7 +412,10 @@ impl World {
         let speed = w.norm();
         let r = pos.norm();
         let up = pos / r;
-        let mut c = self.conditions(
+        // The yaw steering needs the heading: converted only while a stage burns.
+        let oriented = (self.ascent.is_some() && cfg.ascent.burning)
+            .then(|| SphericalState::from_cartesian(y, t_s, self.omega_rad_s()));
+        let c = self.conditions_oriented(
             cfg,
             &Kinematics {
                 t_s,
@@ -459,11 +434,8 @@ impl World {
                     0.0
                 },
             },
+            oriented.as_ref(),
         );
-        if self.ascent.is_some() && cfg.ascent.burning {
-            let s = SphericalState::from_cartesian(y, t_s, self.omega_rad_s());
-            self.steer_yaw(cfg, &s, &mut c);
-        }
         let mut accel = gravity::cartesian(self.gravity, &self.planet, &pos);
         if speed > 0.0 {
             let along = w / speed;

@@ -2,11 +2,12 @@
 //! and the stagnation-point heat flux. Shared by every formulation of the equations of motion so
 //! that they differ only in kinematics.
 
-use super::ascent::{AscentVehicle, AscentView, UpperLaw};
 use super::atmosphere::AirState;
-use super::descent::{Configuration, EngineStatus, GuidanceInput};
+use super::descent::{Configuration, DescentView};
 use super::gravity;
+use super::guidance::{FlightGuidance, Guidance, Observed};
 use super::heating;
+use super::state::SphericalState;
 use super::world::{PlanetModel, World};
 use crate::math::DetMath;
 
@@ -106,8 +107,24 @@ impl World {
         }
     }
 
-    /// Flight conditions of the motion `k` with the descent configuration `cfg`.
+    /// Flight conditions of the motion `k` with the descent configuration `cfg`, in a
+    /// formulation that does not carry the heading (no yaw steering).
     pub fn conditions(&self, cfg: &Configuration, k: &Kinematics) -> FlightConditions {
+        self.conditions_oriented(cfg, k, None)
+    }
+
+    /// Flight conditions of the motion `k` with the descent configuration `cfg`; `orientation`
+    /// is the planet-relative state where the formulation carries its heading and latitude (the
+    /// spherical and Cartesian forms), for the guidance's yaw steering. The bank angle, the
+    /// thrust direction and the throttle come from the guidance seam ([`FlightGuidance`]): one
+    /// source of thrust, the engine the configuration has lit.
+    #[inline]
+    pub fn conditions_oriented(
+        &self,
+        cfg: &Configuration,
+        k: &Kinematics,
+        orientation: Option<&SphericalState>,
+    ) -> FlightConditions {
         let air = self.air_at(k.alt_m);
         let v = &self.vehicle;
         let speed = k.speed_m_s;
@@ -133,40 +150,33 @@ impl World {
         } else {
             qbar * body_area * v.lift_to_drag * inv_m
         };
-        let bank = v.bank_rad(k.t_s, speed);
-        let mut thrust = Thrust::default();
-        if let Some(e) = &self.engine {
-            let t = e.thrust_at(k.mass_kg);
-            if t > 0.0 {
-                let (se, ce) = e.thrust_angle_rad.dsin_cos();
-                let (sb, cb) = if se != 0.0 && bank != 0.0 {
-                    bank.dsin_cos()
-                } else {
-                    (0.0, 1.0)
-                };
-                thrust = Thrust {
-                    magnitude_n: t,
-                    along_n: t * ce,
-                    normal_n: t * se * cb,
-                    side_n: t * se * sb,
-                    throttle: 1.0,
-                    flow_kg_s: e.mass_flow_kg_s(t),
-                };
-            }
-        }
-        if let Some(a) = self.ascent.as_ref().filter(|_| cfg.ascent.burning) {
-            thrust = self.ascent_thrust(a, cfg, k, air.pressure_pa);
-        }
-        if let (Some(e), EngineStatus::Burning { phase, .. }) = (&self.descent.engine, cfg.engine) {
-            let cmd = e.command(phase, &self.guidance_input(k, drag));
-            thrust = Thrust {
-                magnitude_n: cmd.thrust_n,
-                along_n: cmd.thrust_n * cmd.along,
-                normal_n: cmd.thrust_n * cmd.normal,
-                side_n: 0.0,
-                throttle: cmd.throttle,
-                flow_kg_s: e.mass_flow_kg_s(cmd.thrust_n),
+        let cmd = FlightGuidance.command(
+            self,
+            &Observed {
+                cfg,
+                kinematics: k,
+                orientation,
+                drag_m_s2: drag,
+                ambient_pressure_pa: air.pressure_pa,
+            },
+        );
+        let mut thrust = ThrustAcceleration::default();
+        if let Some(t) = cmd.thrust {
+            thrust = ThrustAcceleration {
+                magnitude_m_s2: t.thrust_n * inv_m,
+                along_m_s2: t.thrust_n * t.along * inv_m,
+                normal_m_s2: t.thrust_n * t.normal * inv_m,
+                side_m_s2: 0.0,
+                throttle: t.throttle,
+                flow_kg_s: t.mass_flow_kg_s,
             };
+            if let Some(side) = t.sideways_fraction {
+                // The other components shrink to keep |T|.
+                let keep = (1.0 - side * side).sqrt();
+                thrust.along_m_s2 *= keep;
+                thrust.normal_m_s2 *= keep;
+                thrust.side_m_s2 = side * thrust.magnitude_m_s2;
+            }
         }
         FlightConditions {
             air,
@@ -175,11 +185,11 @@ impl World {
             drag_area_m2: body_area + chute_area,
             drag_m_s2: drag,
             lift_m_s2: lift,
-            bank_rad: bank,
-            thrust_m_s2: thrust.magnitude_n * inv_m,
-            thrust_along_m_s2: thrust.along_n * inv_m,
-            thrust_normal_m_s2: thrust.normal_n * inv_m,
-            thrust_side_m_s2: thrust.side_n * inv_m,
+            bank_rad: cmd.bank_rad.unwrap_or(0.0),
+            thrust_m_s2: thrust.magnitude_m_s2,
+            thrust_along_m_s2: thrust.along_m_s2,
+            thrust_normal_m_s2: thrust.normal_m_s2,
+            thrust_side_m_s2: thrust.side_m_s2,
             throttle: thrust.throttle,
             mass_flow_kg_s: thrust.flow_kg_s,
             heat_flux_w_m2: self.planet.sutton_graves_k.map_or(0.0, |kk| {
@@ -188,64 +198,12 @@ impl World {
         }
     }
 
-    /// The thrust of the launch vehicle's stage burning in `cfg` at ambient pressure
-    /// `ambient_pa`, pointed by the ascent guidance.
-    fn ascent_thrust(
-        &self,
-        a: &AscentVehicle,
-        cfg: &Configuration,
-        k: &Kinematics,
-        ambient_pa: f64,
-    ) -> Thrust {
-        let st = &cfg.ascent;
-        let stage = &a.stages[st.stage];
-        let t = stage.thrust_n(ambient_pa);
-        let sg = k.sin_gamma;
-        let cg = (1.0 - sg * sg).max(0.0).sqrt();
-        let view = if matches!(a.upper_law(st), Some(UpperLaw::Explicit { .. })) {
-            AscentView {
-                t_s: k.t_s,
-                alt_m: k.alt_m,
-                r_m: k.r_m,
-                vertical_speed_m_s: k.speed_m_s * sg,
-                inertial_horizontal_speed_m_s: k.inertial_horizontal_speed_m_s,
-                thrust_m_s2: t / k.mass_kg,
-                gravity_m_s2: gravity::local(self.gravity, &self.planet, k.r_m, 0.0).down_m_s2,
-            }
-        } else {
-            AscentView {
-                t_s: k.t_s,
-                alt_m: k.alt_m,
-                r_m: k.r_m,
-                vertical_speed_m_s: 0.0,
-                inertial_horizontal_speed_m_s: 0.0,
-                thrust_m_s2: 0.0,
-                gravity_m_s2: 0.0,
-            }
-        };
-        let (along, normal) = a.thrust_direction(
-            st,
-            &view,
-            (sg, cg),
-            k.mass_kg,
-            (self.planet.mu_m3_s2, self.planet.radius_m),
-        );
-        Thrust {
-            magnitude_n: t,
-            along_n: t * along,
-            normal_n: t * normal,
-            side_n: 0.0,
-            throttle: 1.0,
-            flow_kg_s: stage.mass_flow_kg_s(),
-        }
-    }
-
     /// What the guidance laws see of the motion `k` with the drag acceleration `drag_m_s2`:
     /// heights above the terrain.
-    pub fn guidance_input(&self, k: &Kinematics, drag_m_s2: f64) -> GuidanceInput {
+    pub fn descent_view(&self, k: &Kinematics, drag_m_s2: f64) -> DescentView {
         let cos_gamma = (1.0 - k.sin_gamma * k.sin_gamma).max(0.0).sqrt();
         let vh = k.speed_m_s * cos_gamma;
-        GuidanceInput {
+        DescentView {
             t_s: k.t_s,
             alt_m: k.alt_m - self.terrain_altitude_m,
             speed_m_s: k.speed_m_s,
@@ -282,13 +240,13 @@ impl Kinematics {
     }
 }
 
-/// Thrust forces (N) and mass flow of whichever engine burns.
+/// The thrust of the engine burning as accelerations (m/s²), and its mass flow.
 #[derive(Debug, Clone, Copy, Default)]
-struct Thrust {
-    magnitude_n: f64,
-    along_n: f64,
-    normal_n: f64,
-    side_n: f64,
+struct ThrustAcceleration {
+    magnitude_m_s2: f64,
+    along_m_s2: f64,
+    normal_m_s2: f64,
+    side_m_s2: f64,
     throttle: f64,
     flow_kg_s: f64,
 }

@@ -116,9 +116,6 @@ pub(crate) fn no_radiation_between(world: &World, a: &Sample, b: &Sample) -> boo
     let Some(gas) = world.planet.radiative_gas else {
         return true;
     };
-    if world.engine.is_some() {
-        return false;
-    }
     let p = &world.planet;
     // A descent engine can add at most its full thrust over the lowest mass of the step.
     let thrust = world

@@ -94,13 +94,9 @@ impl Vehicle {
         }
     }
 
-    /// Bank angle σ (rad) at time `t_s` and planet-relative speed `speed_m_s`.
+    /// The bank programme's σ (rad) at time `t_s` and planet-relative speed `speed_m_s`.
     pub fn bank_rad(&self, t_s: f64, speed_m_s: f64) -> f64 {
-        match &self.bank {
-            Bank::Constant(s) => *s,
-            Bank::ByTime(s) => s.at(t_s),
-            Bank::BySpeed(s) => s.at(speed_m_s),
-        }
+        self.bank.at(t_s, speed_m_s)
     }
 
     /// Ballistic coefficient β = m / (C_D S) (kg/m²) at Mach `mach`.

@@ -1,12 +1,11 @@
 //! Everything the equations of motion need besides the state: planet, gravity, atmosphere,
-//! vehicle, engine, and which form of the equations (rotating, non-rotating, flat).
+//! vehicle, descent system, launch vehicle, and which form of the equations (rotating, non-rotating, flat).
 
 use super::ascent::AscentVehicle;
 use super::atmosphere::Atmosphere;
 use super::descent::DescentSystem;
 use super::gravity::GravityModel;
 use super::planet::Planet;
-use super::propulsion::Engine;
 use super::vehicle::Vehicle;
 
 /// The form of the equations of motion: the full system or one of the lecture notes'
@@ -55,8 +54,6 @@ pub struct World {
     pub atmosphere: Atmosphere,
     /// The vehicle's aerodynamics and heating geometry.
     pub vehicle: Vehicle,
-    /// Engine, if any (thrust along V unless its thrust angle says otherwise).
-    pub engine: Option<Engine>,
     /// Parachutes and descent engine (empty for a bare entry vehicle).
     pub descent: DescentSystem,
     /// A launch vehicle's stages, payload, fairing and guidance (none for an entry vehicle).

@@ -58,14 +58,14 @@ pub fn descent_equations(ui: &mut egui::Ui, st: &AppState) {
     if let (Some(e), Some(engine)) = (&r.engine, &sys.engine) {
         ui.label(RichText::new("dm/dt = −T / (Isp g0),  Δv = Isp g0 ln(m0 / m1)").monospace());
         match engine.guidance {
-            crate::sim::descent::Guidance::GravityTurn => {
+            crate::sim::descent::EngineLaw::GravityTurn => {
                 ui.label(RichText::new("T against V, a = sin|γ| (V²/(2h) + g)").monospace())
                     .on_hover_text(tr(l, "descent.suicide_burn_tip"));
             }
-            crate::sim::descent::Guidance::ConstantThrust => {
+            crate::sim::descent::EngineLaw::ConstantThrust => {
                 ui.label(RichText::new(tr(l, "descent.solid_motors")).monospace());
             }
-            crate::sim::descent::Guidance::Apollo(_) => {
+            crate::sim::descent::EngineLaw::Apollo(_) => {
                 ui.label(
                     RichText::new("a_z = 12 (h_T − h)/t² − 6 (v_T + v_z)/t,  a_x = −v_x / t")
                         .monospace(),

@@ -1,6 +1,10 @@
-//! The `edla` command line: `simulate` and `presets` (the render and app subcommands join as
-//! those layers land). Errors are one line on stderr and a non-zero exit; nothing panics on
-//! bad input.
+//! The `edla` command line, nine subcommands: `simulate` (summary, JSON, CSV), `presets`,
+//! `theory` (the closed form beside the numbers), `compare` (the particular cases, gliding
+//! against ballistic), `staging` (optimal staging), `montecarlo` (dispersions, footprint),
+//! `render` (the figure offscreen to PNG, feature `render`), `figures` (the lessons' and
+//! presets' figure kit) and `app` (the window; both feature `app`). Words come from
+//! [`crate::words`]; errors are one line on stderr and a non-zero exit; nothing panics on bad
+//! input.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

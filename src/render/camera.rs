@@ -121,13 +121,6 @@ impl OrbitCamera {
         s_near > 0.0 && s_near < len - 1e-4
     }
 
-    /// Apparent radius of the unit sphere on screen (pixels) for a viewport `height_px` tall,
-    /// when the target is the planet centre: tan(asin(1/d)) / tan(fov/2) × height/2.
-    pub fn limb_radius_px(&self, height_px: f32) -> f32 {
-        let half_angle = (1.0 / self.eye().length()).asin();
-        half_angle.tan() / (self.fov_y_rad * 0.5).tan() * height_px * 0.5
-    }
-
     /// A camera that frames a trajectory (render-space points) from the side, so that its
     /// altitude profile shows: it looks at the middle of the points from 45°
     /// off the local vertical, perpendicular to the direction of flight, from a distance that

@@ -371,11 +371,6 @@ impl PlotKind {
         )
     }
 
-    /// The x-axis label, saying when time is on a log scale.
-    pub fn x_label(self, log_time: bool) -> String {
-        self.x_label_in(log_time, Lang::En)
-    }
-
     /// The x-axis label in `lang`, saying when time is on a log scale.
     pub fn x_label_in(self, log_time: bool, lang: Lang) -> String {
         let (x, _) = self.axis_labels_in(lang);

@@ -129,29 +129,6 @@ impl Atmosphere {
             Atmosphere::Table(_) => "table",
         }
     }
-
-    /// Altitude (m) above which the density is below 1e-10 kg/m³ (≈ the edge used to declare
-    /// skip-out); `None` for a vacuum.
-    pub fn edge_altitude_m(&self) -> Option<f64> {
-        const EDGE_DENSITY_KG_M3: f64 = 1e-10;
-        if matches!(self, Atmosphere::None) || self.at(0.0).density_kg_m3 <= EDGE_DENSITY_KG_M3 {
-            return None;
-        }
-        // Bisection on the monotone density profile between 0 and 3000 km.
-        let (mut lo, mut hi) = (0.0f64, 3.0e6f64);
-        if self.at(hi).density_kg_m3 > EDGE_DENSITY_KG_M3 {
-            return Some(hi);
-        }
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if self.at(mid).density_kg_m3 > EDGE_DENSITY_KG_M3 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Some(hi)
-    }
 }
 
 #[cfg(test)]

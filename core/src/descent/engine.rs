@@ -48,7 +48,7 @@ pub struct ApolloTargets {
 
 /// How the engine is steered and throttled.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Guidance {
+pub enum EngineLaw {
     /// Retro-thrust with the suicide-burn throttle.
     GravityTurn,
     /// Retro-thrust at the largest throttle.
@@ -57,7 +57,7 @@ pub enum Guidance {
     Apollo(ApolloTargets),
 }
 
-impl Guidance {
+impl EngineLaw {
     /// Scenario-file name.
     pub fn id(&self) -> &'static str {
         match self {
@@ -84,12 +84,12 @@ pub struct DescentEngine {
     /// What lights it.
     pub ignition: Ignition,
     /// How it is steered.
-    pub guidance: Guidance,
+    pub guidance: EngineLaw,
 }
 
 /// The flight state a guidance law sees.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GuidanceInput {
+pub struct DescentView {
     /// Time (s).
     pub t_s: f64,
     /// Height above the terrain (m).
@@ -112,7 +112,7 @@ pub struct GuidanceInput {
 
 /// A thrust command.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ThrustCommand {
+pub struct EngineCommand {
     /// Throttle (fraction of full thrust).
     pub throttle: f64,
     /// Thrust (N).
@@ -135,7 +135,7 @@ const GATE_TIME_THRUST_FRACTION: f64 = 0.85;
 /// The retro-thrust acceleration that brings the speed to zero at the ground with a constant
 /// deceleration along a straight path of length s = h / sin|γ|: from V̇ = −T − D + g sin|γ|,
 /// T = sin|γ| (V²/(2h) + g) − D (m/s²); zero while climbing or when drag alone suffices.
-pub fn gravity_turn_required_acceleration_m_s2(i: &GuidanceInput) -> f64 {
+pub fn gravity_turn_required_acceleration_m_s2(i: &DescentView) -> f64 {
     let descending = -i.sin_gamma;
     if descending <= 0.0 {
         return 0.0;
@@ -151,19 +151,19 @@ impl DescentEngine {
     }
 
     /// The throttle the gravity-turn law asks for (unclamped).
-    pub fn required_throttle(&self, i: &GuidanceInput) -> f64 {
+    pub fn required_throttle(&self, i: &DescentView) -> f64 {
         i.mass_kg * gravity_turn_required_acceleration_m_s2(i) / self.max_thrust_n
     }
 
     /// The default time from ignition to the gate of the Apollo law (s).
-    pub fn default_gate_time_s(&self, i: &GuidanceInput) -> f64 {
+    pub fn default_gate_time_s(&self, i: &DescentView) -> f64 {
         let a = GATE_TIME_THRUST_FRACTION * self.max_throttle * self.max_thrust_n / i.mass_kg;
         (i.speed_m_s * i.cos_gamma / a).max(1.0)
     }
 
-    fn retro(&self, throttle: f64) -> ThrustCommand {
+    fn retro(&self, throttle: f64) -> EngineCommand {
         let throttle = throttle.clamp(self.min_throttle, self.max_throttle);
-        ThrustCommand {
+        EngineCommand {
             throttle,
             thrust_n: throttle * self.max_thrust_n,
             along: -1.0,
@@ -173,7 +173,7 @@ impl DescentEngine {
 
     /// A command from a thrust acceleration wanted in (up, along the horizontal velocity),
     /// clamped to the throttle range keeping its direction.
-    fn vectored(&self, i: &GuidanceInput, up_m_s2: f64, horizontal_m_s2: f64) -> ThrustCommand {
+    fn vectored(&self, i: &DescentView, up_m_s2: f64, horizontal_m_s2: f64) -> EngineCommand {
         let a = up_m_s2.dhypot(horizontal_m_s2);
         let (u, h) = if a > 0.0 {
             (up_m_s2 / a, horizontal_m_s2 / a)
@@ -182,7 +182,7 @@ impl DescentEngine {
         };
         let throttle =
             (i.mass_kg * a / self.max_thrust_n).clamp(self.min_throttle, self.max_throttle);
-        ThrustCommand {
+        EngineCommand {
             throttle,
             thrust_n: throttle * self.max_thrust_n,
             along: u * i.sin_gamma + h * i.cos_gamma,
@@ -191,7 +191,7 @@ impl DescentEngine {
     }
 
     /// The command of the guidance law in `phase` for the flight state `i`.
-    pub fn command(&self, phase: super::BurnPhase, i: &GuidanceInput) -> ThrustCommand {
+    pub fn law_command(&self, phase: super::BurnPhase, i: &DescentView) -> EngineCommand {
         use super::BurnPhase;
         let vz = i.speed_m_s * i.sin_gamma;
         let vx = i.speed_m_s * i.cos_gamma;
@@ -199,16 +199,16 @@ impl DescentEngine {
         // The drag already decelerates along −V: the thrust supplies the rest.
         let (drag_up, drag_back) = (-i.drag_m_s2 * i.sin_gamma, -i.drag_m_s2 * i.cos_gamma);
         match (self.guidance, phase) {
-            (Guidance::ConstantThrust, _) => self.retro(self.max_throttle),
-            (Guidance::GravityTurn, _) => self.retro(self.required_throttle(i)),
-            (Guidance::Apollo(g), BurnPhase::Braking { gate_s }) => {
+            (EngineLaw::ConstantThrust, _) => self.retro(self.max_throttle),
+            (EngineLaw::GravityTurn, _) => self.retro(self.required_throttle(i)),
+            (EngineLaw::Apollo(g), BurnPhase::Braking { gate_s }) => {
                 let t = (gate_s - i.t_s).max(0.5 * GATE_HANDOVER_S);
                 let az = 12.0 * (g.gate_height_m - i.alt_m) / (t * t)
                     - 6.0 * (-g.gate_speed_m_s + vz) / t;
                 let ax = -vx / t;
                 self.vectored(i, az + weight - drag_up, ax - drag_back)
             }
-            (Guidance::Apollo(g), _) => {
+            (EngineLaw::Apollo(g), _) => {
                 let slope = (g.gate_speed_m_s - g.touchdown_speed_m_s) / g.gate_height_m;
                 let above = i.alt_m.clamp(0.0, g.gate_height_m);
                 let rate = g.touchdown_speed_m_s + slope * above;

@@ -10,8 +10,8 @@ mod parachute;
 mod report;
 
 pub use engine::{
-    ApolloTargets, DescentEngine, GATE_HANDOVER_S, Guidance, GuidanceInput, Ignition,
-    ThrustCommand, gravity_turn_required_acceleration_m_s2,
+    ApolloTargets, DescentEngine, DescentView, EngineCommand, EngineLaw, GATE_HANDOVER_S, Ignition,
+    gravity_turn_required_acceleration_m_s2,
 };
 pub use parachute::{DeployTrigger, Parachute};
 pub use report::{ChuteReport, DescentReport, EngineReport, GateReport, Touchdown};

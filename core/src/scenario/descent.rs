@@ -3,8 +3,8 @@
 use super::checks::{choice, limits, ranged, required};
 use super::{ScenarioError, ScenarioFile};
 use crate::descent::{
-    ApolloTargets, DeployTrigger, DescentEngine, DescentSystem, Guidance, Ignition, MAX_PARACHUTES,
-    Parachute,
+    ApolloTargets, DeployTrigger, DescentEngine, DescentSystem, EngineLaw, Ignition,
+    MAX_PARACHUTES, Parachute,
 };
 use crate::units::km_to_m;
 
@@ -235,7 +235,7 @@ impl ScenarioFile {
                 let dry_weight_n = (mass_kg - jettisoned_kg - engine.propellant_kg)
                     * planet.surface_gravity_m_s2();
                 let smallest_n = engine.min_throttle * engine.max_thrust_n;
-                if matches!(engine.guidance, Guidance::Apollo(_)) && smallest_n > dry_weight_n {
+                if matches!(engine.guidance, EngineLaw::Apollo(_)) && smallest_n > dry_weight_n {
                     return Err(ScenarioError::new(
                         "descent_engine.min_throttle",
                         format!(
@@ -386,7 +386,7 @@ impl ScenarioFile {
                 Ignition::Altitude(h) => crate::units::m_to_km(h),
                 _ => start_alt_km,
             };
-            Guidance::Apollo(ApolloTargets {
+            EngineLaw::Apollo(ApolloTargets {
                 gate_height_m: km_to_m(ranged(
                     "descent_engine.gate_altitude_km",
                     e.gate_altitude_km.unwrap_or(DEFAULT_GATE_ALTITUDE_KM),
@@ -424,9 +424,9 @@ impl ScenarioFile {
                 ));
             }
             if guidance == "constant-thrust" {
-                Guidance::ConstantThrust
+                EngineLaw::ConstantThrust
             } else {
-                Guidance::GravityTurn
+                EngineLaw::GravityTurn
             }
         };
         Ok(DescentEngine {

@@ -173,7 +173,6 @@ impl ScenarioFile {
             gravity,
             atmosphere,
             vehicle,
-            engine: None,
             descent,
             ascent,
             density_scale: Default::default(),

@@ -5,7 +5,7 @@
 
 mod ascent;
 
-use super::descent::{BurnPhase, Configuration, DeployTrigger, EngineStatus, Guidance, Ignition};
+use super::descent::{BurnPhase, Configuration, DeployTrigger, EngineLaw, EngineStatus, Ignition};
 use super::dynamics::Observation;
 use super::propagate::StopConditions;
 use super::trajectory::{EventKind, StopReason};
@@ -50,7 +50,7 @@ impl Quantity {
             Self::CosLatitude => o.state.lat_rad.dcos(),
             Self::RequiredThrottle => world.descent.engine.as_ref().map_or(0.0, |e| {
                 let k = super::forces::Kinematics::of(world, o);
-                e.required_throttle(&world.guidance_input(&k, o.conditions.drag_m_s2))
+                e.required_throttle(&world.descent_view(&k, o.conditions.drag_m_s2))
             }),
             Self::OrbitalEnergy => {
                 let v = o.state.inertial_velocity(world.omega_rad_s()).speed_m_s;
@@ -363,7 +363,10 @@ pub(crate) fn sequence_specs(world: &World, cfg: &Configuration) -> Vec<EventSpe
                     )
                     .with(Action::Burnout),
                 );
-                if matches!(e.guidance, Guidance::GravityTurn | Guidance::ConstantThrust) {
+                if matches!(
+                    e.guidance,
+                    EngineLaw::GravityTurn | EngineLaw::ConstantThrust
+                ) {
                     specs.push(
                         EventSpec::new(
                             EventKind::EngineCutoff,
@@ -469,13 +472,13 @@ pub(crate) fn apply(
             if let Some(e) = &sys.engine {
                 let m = o.state.mass_kg;
                 let phase = match e.guidance {
-                    Guidance::Apollo(g) => {
+                    EngineLaw::Apollo(g) => {
                         let k = super::forces::Kinematics::of(world, o);
                         let t_go = g
                             .gate_time_s
                             .unwrap_or_else(|| {
                                 e.default_gate_time_s(
-                                    &world.guidance_input(&k, o.conditions.drag_m_s2),
+                                    &world.descent_view(&k, o.conditions.drag_m_s2),
                                 )
                             })
                             .max(2.0 * super::descent::GATE_HANDOVER_S);
@@ -483,7 +486,7 @@ pub(crate) fn apply(
                             gate_s: o.t_s + t_go,
                         }
                     }
-                    Guidance::GravityTurn | Guidance::ConstantThrust => BurnPhase::Steady,
+                    EngineLaw::GravityTurn | EngineLaw::ConstantThrust => BurnPhase::Steady,
                 };
                 cfg.engine = EngineStatus::Burning {
                     ignited_s: o.t_s,
@@ -514,7 +517,7 @@ pub(crate) fn apply(
                 // Solid retro-rockets burn out by design; a guided descent that runs dry fails.
                 let guided = sys
                     .engine
-                    .is_some_and(|e| e.guidance != Guidance::ConstantThrust);
+                    .is_some_and(|e| e.guidance != EngineLaw::ConstantThrust);
                 if guided && matches!(action, Action::Burnout) {
                     out.stop = Some(StopReason::PropellantDepleted);
                 }

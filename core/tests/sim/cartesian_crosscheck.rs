@@ -4,14 +4,15 @@
 //! is 1e-6 relative in position and speed.
 
 use edla_core::Scenario;
+use edla_core::descent::Configuration;
 use edla_core::dynamics::Formulation;
 use edla_core::integrate::{Integrator, Method};
-use edla_core::propulsion::Engine;
 use edla_core::state::{SphericalState, StateVector};
 use edla_core::world::World;
 
 fn integrate(
     world: &World,
+    cfg: &Configuration,
     f: Formulation,
     y0: StateVector,
     checkpoints: &[f64],
@@ -27,7 +28,7 @@ fn integrate(
         },
         scale,
     );
-    let rhs = |t: f64, y: &StateVector| world.derivative(f, t, y);
+    let rhs = |t: f64, y: &StateVector| world.derivative_in(f, cfg, t, y);
     let (mut t, mut y) = (0.0, y0);
     let mut out = Vec::new();
     for &tc in checkpoints {
@@ -42,15 +43,26 @@ fn integrate(
 }
 
 fn compare(world: &World, start: &SphericalState, checkpoints: &[f64]) -> (f64, f64) {
+    compare_in(world, &Configuration::default(), start, checkpoints)
+}
+
+fn compare_in(
+    world: &World,
+    cfg: &Configuration,
+    start: &SphericalState,
+    checkpoints: &[f64],
+) -> (f64, f64) {
     let w = world.omega_rad_s();
     let sph = integrate(
         world,
+        cfg,
         Formulation::Spherical,
         start.to_vector(),
         checkpoints,
     );
     let car = integrate(
         world,
+        cfg,
         Formulation::Cartesian,
         start.to_cartesian(0.0, w),
         checkpoints,
@@ -107,23 +119,64 @@ fn banked_lifting_entry_on_rotating_j2_earth_agrees_with_cartesian() {
 }
 
 #[test]
-fn thrusting_flight_with_a_thrust_angle_agrees_with_cartesian() {
-    // The thrust terms (T cos ε along V, T sin ε in the banked lift plane, ṁ = −T/(Isp g0)).
-    let sc = lifting_entry();
-    let mut world = sc.world.clone();
-    world.engine = Some(Engine {
-        thrust_n: 60_000.0,
-        isp_s: 300.0,
-        thrust_angle_rad: 0.1,
-        burnout_mass_kg: 1000.0,
-    });
-    let mut start = sc.start;
-    start.r_m = world.planet.radius_m + 30e3;
-    start.speed_m_s = 1500.0;
-    start.flight_path_rad = 0.5;
+fn thrusting_flight_with_pitch_and_yaw_agrees_with_cartesian() {
+    // The thrust terms in all three directions through the guidance seam: a stage burning at a
+    // fixed pitch of 20° above the horizon (T along V and normal to it) with the yaw steering
+    // that keeps the ground track a great circle (T sideways), ṁ = −T/(Isp g0), on the
+    // rotating J2 Earth, climbing through 30 km.
+    let sc = Scenario::from_toml(
+        r#"
+planet = "earth"
+model = "rotating"
+gravity = "j2"
+[start]
+altitude_km = 30.0
+speed_km_s = 1.5
+flight_path_deg = 28.6
+heading_deg = 35.0
+latitude_deg = 28.0
+longitude_deg = -80.0
+[vehicle]
+diameter_m = 2.0
+drag_coefficient = 0.4
+payload_kg = 1000.0
+[[stages]]
+name = "test stage"
+propellant_kg = 4000.0
+dry_kg = 1000.0
+isp_s = 300.0
+thrust_kn = 60.0
+[guidance]
+kind = "gravity-turn"
+pitch_over_altitude_km = 31.0
+upper_stage_law = "fixed-attitude"
+upper_from_stage = 1
+upper_pitch_deg = 20.0
+"#,
+        None,
+    )
+    .unwrap();
+    let mut cfg = Configuration::default();
+    cfg.ascent.burning = true;
+    cfg.ascent.pitched_over = true;
     let checkpoints: Vec<f64> = (1..=12).map(|k| k as f64 * 5.0).collect();
-    let (dpos, dv) = compare(&world, &start, &checkpoints);
+    let (dpos, dv) = compare_in(&sc.world, &cfg, &sc.start, &checkpoints);
     assert!(dpos < 1e-9 && dv < 1e-9, "dpos {dpos:e} dv {dv:e}");
+    // The yaw steering acts: without it the flight leaves the great circle (a check that could
+    // fail if the sideways thrust were lost in one of the two forms).
+    let o = sc
+        .world
+        .observe_in(Formulation::Spherical, &cfg, 0.0, &sc.start.to_vector());
+    assert!(
+        o.conditions.thrust_side_m_s2.abs() > 1e-3,
+        "{:?}",
+        o.conditions
+    );
+    assert!(
+        o.conditions.thrust_normal_m_s2.abs() > 1.0,
+        "{:?}",
+        o.conditions
+    );
 }
 
 #[test]

@@ -1,125 +1,154 @@
 //! The thrust and mass-flow terms against Tsiolkovsky's rocket equation: in free space (no
-//! gravity, no air) with thrust along V, V(t_burn) − V0 = Isp g0 ln(m0 / mf) exactly.
+//! gravity, no air) a burn changes the speed by Isp g0 ln(m0 / mf) exactly, and straight down
+//! under constant gravity a braking burn follows the closed form of a vertical burn. The thrust
+//! comes through the guidance seam: a descent engine at constant thrust, pointed against V.
 
+use edla_core::event::EventKind;
 use edla_core::propagate::{StopConditions, propagate};
-use edla_core::propulsion::Engine;
 use edla_core::theory::tsiolkovsky::delta_v_m_s;
 use edla_core::units::G0_M_S2;
 use edla_core::{Scenario, integrate::Method};
 
+/// The stop at `time_s` and nothing else.
+fn at_time(time_s: f64) -> StopConditions {
+    StopConditions {
+        altitude_m: None,
+        speed_m_s: None,
+        time_s,
+        max_steps: 100_000,
+        skip_out: false,
+        lands: false,
+        quasi_steady_descent: false,
+        at: None,
+    }
+}
+
 #[test]
 fn burn_in_free_space_gives_the_rocket_equation_delta_v() {
+    let (thrust_n, isp_s, m0, propellant) = (20_000.0, 310.0, 1000.0, 700.0);
     let sc = Scenario::from_toml(
-        r#"
+        &format!(
+            r#"
 model = "flat"
 gravity = "none"
 [atmosphere]
 kind = "none"
 [start]
 altitude_km = 500.0
-speed_km_s = 1.0
+speed_km_s = 5.0
 flight_path_deg = 10.0
 [vehicle]
-mass_kg = 1000.0
+mass_kg = {m0}
 reference_area_m2 = 1.0
 drag_coefficient = 1.0
+[descent_engine]
+thrust_kn = {}
+isp_s = {isp_s}
+propellant_kg = {propellant}
+guidance = "constant-thrust"
 "#,
+            thrust_n / 1e3
+        ),
         None,
     )
     .unwrap();
-    let engine = Engine {
-        thrust_n: 20_000.0,
-        isp_s: 310.0,
-        thrust_angle_rad: 0.0,
-        burnout_mass_kg: 300.0,
-    };
-    let mut world = sc.world.clone();
-    world.engine = Some(engine);
-    let flow = engine.thrust_n / (engine.isp_s * G0_M_S2);
-    let t_burn = (1000.0 - 300.0) / flow;
-    let stop = StopConditions {
-        altitude_m: None,
-        speed_m_s: None,
-        time_s: t_burn,
-        max_steps: 100_000,
-        skip_out: false,
-        lands: false,
-        quasi_steady_descent: false,
-        at: None,
-    };
+    let flow = thrust_n / (isp_s * G0_M_S2);
+    let t_burn = propellant / flow;
     let method = Method::DormandPrince {
         rtol: 1e-11,
         max_step_s: 10.0,
     };
-    let t = propagate("burn", &world, &sc.start, &stop, method);
+    // Burn, then coast 10 s (no force acts: the speed holds).
+    let t = propagate(
+        "burn",
+        &sc.world,
+        &sc.start,
+        &at_time(t_burn + 10.0),
+        method,
+    );
     let f = t.summary.final_sample;
-    assert!((f.mass_kg - 300.0).abs() < 1e-6, "mass {}", f.mass_kg);
-    let dv = f.speed_m_s - sc.start.speed_m_s;
-    let want = delta_v_m_s(engine.isp_s, 1000.0, 300.0);
+    let mf = m0 - propellant;
+    assert!((f.mass_kg - mf).abs() < 1e-6, "mass {}", f.mass_kg);
+    let dv = sc.start.speed_m_s - f.speed_m_s;
+    let want = delta_v_m_s(isp_s, m0, mf);
     // Integration at rtol 1e-11 over a smooth burn: 1e-9 relative.
     assert!((dv - want).abs() / want < 1e-9, "Δv {dv} vs {want}");
-    // Sensed acceleration at the end is T/mf (in g).
-    let a_end = engine.thrust_n / f.mass_kg / G0_M_S2;
-    assert!((t.samples[t.samples.len() - 1].deceleration_g - a_end).abs() / a_end < 1e-6);
+    // The burn ends at the propellant's burn time, and the sensed acceleration just before is
+    // T/m (in g).
+    let out = t.event(EventKind::EngineBurnout).expect("burnout");
+    assert!(
+        (out.t_s - t_burn).abs() < 1e-6 * t_burn,
+        "{} vs {t_burn}",
+        out.t_s
+    );
+    let last = t
+        .samples
+        .iter()
+        .rev()
+        .find(|x| x.t_s < out.t_s && x.mass_kg > mf + 1.0)
+        .unwrap();
+    let a = thrust_n / last.mass_kg / G0_M_S2;
+    assert!(
+        (last.deceleration_g - a).abs() / a < 1e-9,
+        "{} vs {a}",
+        last.deceleration_g
+    );
 }
 
-/// Straight up in vacuum under constant gravity (the flat model, thrust along V), against the
-/// closed form: burnout speed v0 + c ln n − g t_b and height v0 t_b + c t_b (1 − ln n/(n − 1))
-/// − g t_b²/2, to 1e-6 (the issue's bar; the integration at rtol 1e-11 gives ~1e-10).
+/// Straight down in vacuum under constant gravity (the flat model), braking against V, against
+/// the closed form of a vertical burn with upward velocity u: u_bo = u0 + c ln n − g t_b and
+/// height gained u0 t_b + c t_b (1 − ln n/(n − 1)) − g t_b²/2, to 1e-6 (the issue's bar; the
+/// integration at rtol 1e-11 gives ~1e-10).
 #[test]
 fn vertical_burn_under_constant_gravity_matches_the_closed_form() {
     use edla_core::theory::rocket::{exhaust_speed_m_s, vertical_burnout};
+    let (thrust_n, isp_s, m0, propellant) = (30_000.0, 300.0, 1000.0, 500.0);
     let sc = Scenario::from_toml(
-        r#"
+        &format!(
+            r#"
 model = "flat"
 gravity = "constant"
 [atmosphere]
 kind = "none"
 [start]
-altitude_km = 0.0
-speed_km_s = 0.001
-flight_path_deg = 90.0
+altitude_km = 300.0
+speed_km_s = 3.0
+flight_path_deg = -90.0
 [vehicle]
-mass_kg = 1000.0
+mass_kg = {m0}
 reference_area_m2 = 1.0
 drag_coefficient = 1.0
+[descent_engine]
+thrust_kn = {}
+isp_s = {isp_s}
+propellant_kg = {propellant}
+guidance = "constant-thrust"
 "#,
+            thrust_n / 1e3
+        ),
         None,
     )
     .unwrap();
-    let engine = Engine {
-        thrust_n: 30_000.0,
-        isp_s: 300.0,
-        thrust_angle_rad: 0.0,
-        burnout_mass_kg: 250.0,
-    };
-    let mut world = sc.world.clone();
-    world.engine = Some(engine);
-    let c = exhaust_speed_m_s(engine.isp_s);
-    let t_burn = (1000.0 - 250.0) / (engine.thrust_n / c);
-    let stop = StopConditions {
-        altitude_m: None,
-        speed_m_s: None,
-        time_s: t_burn,
-        max_steps: 100_000,
-        skip_out: false,
-        lands: false,
-        quasi_steady_descent: false,
-        at: None,
-    };
+    let c = exhaust_speed_m_s(isp_s);
+    let t_burn = propellant / (thrust_n / c);
     let method = Method::DormandPrince {
         rtol: 1e-11,
         max_step_s: 5.0,
     };
-    let t = propagate("up", &world, &sc.start, &stop, method);
+    let t = propagate("down", &sc.world, &sc.start, &at_time(t_burn), method);
     let f = t.summary.final_sample;
-    let g = world.planet.surface_gravity_m_s2();
-    let (v_bo, h_bo, _) = vertical_burnout(c, 4.0, t_burn, g, 1.0);
+    let g = sc.world.planet.surface_gravity_m_s2();
+    let u0 = -sc.start.speed_m_s;
+    let (u_bo, h_gained, _) = vertical_burnout(c, m0 / (m0 - propellant), t_burn, g, u0);
+    // Still falling at burnout (the closed form holds while thrust stays against V).
+    assert!(u_bo < 0.0, "{u_bo}");
     assert!(
-        (f.speed_m_s - v_bo).abs() < 1e-6 * v_bo,
-        "{} vs {v_bo}",
-        f.speed_m_s
+        (f.speed_m_s + u_bo).abs() < 1e-6 * u_bo.abs(),
+        "{} vs {}",
+        f.speed_m_s,
+        -u_bo
     );
+    let h_bo = sc.start.r_m - sc.world.planet.radius_m + h_gained;
     assert!(
         (f.alt_m - h_bo).abs() < 1e-6 * h_bo,
         "{} vs {h_bo}",
