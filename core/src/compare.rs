@@ -144,9 +144,17 @@ fn fly_with_lift(sc: &Scenario, ld: f64) -> Trajectory {
 /// scenario's when `None`; it must be positive.
 pub fn glide_vs_ballistic(sc: &Scenario, lift_to_drag: Option<f64>) -> Result<Comparison, String> {
     let ld = lift_to_drag.unwrap_or(sc.world.vehicle.lift_to_drag);
-    if !(ld.is_finite() && ld > 0.0 && ld <= 5.0) {
+    // A glide needs lift: the positive part of the parameter table's L/D range.
+    let row = &crate::params::VEHICLE_LIFT_TO_DRAG;
+    let glide = crate::params::Range {
+        lo: 0.0,
+        lo_open: true,
+        hi: row.range.hi,
+    };
+    if !glide.contains(ld) {
         return Err(format!(
-            "lift_to_drag: {ld} is out of range for a glide: allowed (0, 5] (the scenario's vehicle.lift_to_drag, or --lift-to-drag)"
+            "lift_to_drag: {ld} is out of range for a glide: allowed (0, {}] (the scenario's vehicle.lift_to_drag, or --lift-to-drag)",
+            row.range.hi
         ));
     }
     Ok(Comparison {

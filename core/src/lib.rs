@@ -24,6 +24,7 @@ pub mod math;
 pub mod nondimensional;
 pub mod orbit;
 pub mod output;
+pub mod params;
 pub mod phases;
 pub mod planet;
 pub mod propagate;

@@ -1,20 +1,54 @@
-//! The inputs a student can move: each with its key, unit and range here, and its label and a
-//! tooltip that says what it is and its formula in the string tables (`i18n/<lang>.toml`,
-//! `[app.inputs]`). One table serves the sliders, the URL parameters and their validation.
+//! The inputs a student can move: each names its URL key and its row of the core's parameter
+//! table (`edla_core::params`), which gives its unit, its slider's range and the key of its
+//! tooltip; the label and the tooltip's words (what it is, its formula) are in the string
+//! tables (`i18n/<lang>.toml`, `[app.inputs]`). The sliders, the URL parameters and their
+//! validation read the same row.
+
+use crate::sim::params::{self as P, Param};
 
 /// One adjustable input.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InputSpec {
     /// URL parameter and id (`speed_km_s`), units in the name.
     pub key: &'static str,
-    /// Unit shown after the value.
+    /// Its row of the parameter table.
+    pub param: &'static Param,
+    /// Unit shown after the value (the row's, as the app writes it: `°` for `deg`).
     pub unit: &'static str,
-    /// Smallest allowed value.
+    /// Smallest allowed value (the row's slider).
     pub min: f64,
-    /// Largest allowed value.
+    /// Largest allowed value (the row's slider).
     pub max: f64,
     /// Logarithmic slider.
     pub logarithmic: bool,
+}
+
+impl InputSpec {
+    /// The input `key` over the row `param`, which must have a slider (checked when compiled).
+    const fn of(key: &'static str, param: &'static Param) -> Self {
+        let Some(slider) = param.slider else {
+            panic!("an app input's row has no slider");
+        };
+        Self {
+            key,
+            param,
+            unit: display_unit(param.unit),
+            min: slider.min,
+            max: slider.max,
+            logarithmic: slider.logarithmic,
+        }
+    }
+}
+
+/// A file unit as the app shows it: `°` for `deg`, superscripts for areas and densities.
+const fn display_unit(unit: &'static str) -> &'static str {
+    match unit.as_bytes() {
+        b"deg" => "°",
+        b"kg/m2" => "kg/m²",
+        b"m2" => "m²",
+        b"kg/m3" => "kg/m³",
+        _ => unit,
+    }
 }
 
 /// Index of each input in [`INPUTS`].
@@ -48,90 +82,21 @@ pub enum Input {
 
 /// The inputs, in panel order.
 pub const INPUTS: [InputSpec; 12] = [
-    InputSpec {
-        key: "speed_km_s",
-        unit: "km/s",
-        min: 0.5,
-        max: 16.0,
-        logarithmic: false,
-    },
-    InputSpec {
-        key: "flight_path_deg",
-        unit: "°",
-        min: -90.0,
-        max: 10.0,
-        logarithmic: false,
-    },
-    InputSpec {
-        key: "altitude_km",
-        unit: "km",
-        min: 20.0,
-        max: 1500.0,
-        logarithmic: false,
-    },
-    InputSpec {
-        key: "ballistic_coefficient_kg_m2",
-        unit: "kg/m²",
-        min: 1.0,
-        max: 20000.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "lift_to_drag",
-        unit: "",
-        min: 0.0,
-        max: 3.0,
-        logarithmic: false,
-    },
-    InputSpec {
-        key: "bank_deg",
-        unit: "°",
-        min: -180.0,
-        max: 180.0,
-        logarithmic: false,
-    },
-    InputSpec {
-        key: "nose_radius_m",
-        unit: "m",
-        min: 0.01,
-        max: 10.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "last_parachute_diameter_m",
-        unit: "m",
-        min: 0.5,
-        max: 80.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "engine_thrust_kn",
-        unit: "kN",
-        min: 0.1,
-        max: 500.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "payload_kg",
-        unit: "kg",
-        min: 1.0,
-        max: 200000.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "pitch_over_kick_deg",
-        unit: "°",
-        min: 0.01,
-        max: 10.0,
-        logarithmic: true,
-    },
-    InputSpec {
-        key: "liftoff_thrust_to_weight",
-        unit: "",
-        min: 1.02,
-        max: 5.0,
-        logarithmic: false,
-    },
+    InputSpec::of("speed_km_s", &P::START_SPEED),
+    InputSpec::of("flight_path_deg", &P::START_FLIGHT_PATH),
+    InputSpec::of("altitude_km", &P::START_ALTITUDE),
+    InputSpec::of(
+        "ballistic_coefficient_kg_m2",
+        &P::VEHICLE_BALLISTIC_COEFFICIENT,
+    ),
+    InputSpec::of("lift_to_drag", &P::VEHICLE_LIFT_TO_DRAG),
+    InputSpec::of("bank_deg", &P::VEHICLE_BANK),
+    InputSpec::of("nose_radius_m", &P::VEHICLE_NOSE_RADIUS),
+    InputSpec::of("last_parachute_diameter_m", &P::PARACHUTE_DIAMETER),
+    InputSpec::of("engine_thrust_kn", &P::ENGINE_THRUST),
+    InputSpec::of("payload_kg", &P::VEHICLE_PAYLOAD),
+    InputSpec::of("pitch_over_kick_deg", &P::APP_PITCH_OVER_KICK),
+    InputSpec::of("liftoff_thrust_to_weight", &P::APP_LIFTOFF_THRUST_TO_WEIGHT),
 ];
 
 impl Input {
@@ -191,9 +156,10 @@ impl Input {
         super::i18n::tr(lang, &format!("inputs.{}.label", self.spec().key))
     }
 
-    /// The tooltip (what it is, its unit, its formula), in `lang`.
+    /// The tooltip (what it is, its unit, its formula), in `lang`: the string of its row's
+    /// tooltip key.
     pub fn help(self, lang: super::i18n::Lang) -> &'static str {
-        super::i18n::tr(lang, &format!("inputs.{}.help", self.spec().key))
+        super::i18n::tr(lang, self.spec().param.tooltip.unwrap_or_default())
     }
 }
 

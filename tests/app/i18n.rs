@@ -364,3 +364,29 @@ fn a_links_notices_are_in_the_links_language() {
     let range = |s: &str| s[s.find('[').unwrap()..=s.find(']').unwrap()].to_string();
     assert_eq!(range(&it[0]), range(&en[0]));
 }
+
+#[test]
+fn every_tooltip_of_the_parameter_table_is_in_both_languages() {
+    // The core's table names its tooltips by key; the words are the app's.
+    let (en, it) = (strings(Lang::En), strings(Lang::It));
+    let mut rows = 0;
+    for p in edla::sim::params::PARAMS {
+        if let Some(k) = p.tooltip {
+            rows += 1;
+            // The app's strings are the `[app]` table's, named without its prefix.
+            let full = format!("app.{k}");
+            assert!(
+                en.contains_key(&full),
+                "{}: i18n/en.toml lacks {full}",
+                p.key
+            );
+            assert!(
+                it.contains_key(&full),
+                "{}: i18n/it.toml lacks {full}",
+                p.key
+            );
+        }
+    }
+    // Every app input has a row with a tooltip.
+    assert_eq!(rows, edla::app::inputs::INPUTS.len());
+}

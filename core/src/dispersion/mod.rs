@@ -63,7 +63,31 @@ pub enum Parameter {
     DensityGradient,
 }
 
+/// Runs of a Monte Carlo that says no number: of `[dispersions]` without `runs`, of the default
+/// spread, of the command line and the app.
+pub const DEFAULT_RUNS: usize = 1000;
+
 impl Parameter {
+    /// Its row of the parameter table: the file key it perturbs (or, for the factors, its own
+    /// row), its range and its spread limit.
+    pub fn param(self) -> &'static crate::params::Param {
+        use crate::params as P;
+        match self {
+            Self::Speed => &P::START_SPEED,
+            Self::FlightPath => &P::START_FLIGHT_PATH,
+            Self::Heading => &P::START_HEADING,
+            Self::Latitude => &P::START_LATITUDE,
+            Self::Longitude => &P::START_LONGITUDE,
+            Self::Mass => &P::VEHICLE_MASS,
+            Self::DragCoefficient => &P::DISPERSED_DRAG_COEFFICIENT_FACTOR,
+            Self::LiftToDrag => &P::VEHICLE_LIFT_TO_DRAG,
+            Self::Bank => &P::VEHICLE_BANK,
+            Self::NoseRadius => &P::VEHICLE_NOSE_RADIUS,
+            Self::DensityFactor => &P::DISPERSED_DENSITY_FACTOR,
+            Self::DensityGradient => &P::DISPERSED_DENSITY_GRADIENT,
+        }
+    }
+
     /// All parameters, in the file's and the table's order.
     pub const ALL: [Parameter; 12] = [
         Self::Speed,
@@ -193,7 +217,7 @@ impl Dispersions {
         }
         spreads.push((Parameter::DensityFactor, Spread::Normal(0.05)));
         Self {
-            runs: 1000,
+            runs: DEFAULT_RUNS,
             seed: 1,
             spreads,
         }

@@ -1,19 +1,17 @@
 //! Validation of a launch vehicle: `[[stages]]`, `[guidance]` and the `[vehicle]` payload and
 //! fairing keys.
 
-use super::checks::{choice, limits, ranged, required, table_rows};
+use super::checks::{choice, required, table_rows};
 use super::{ScenarioError, ScenarioFile};
 use crate::ascent::{
     AscentGuidance, AscentVehicle, Fairing, LowerGuidance, MAX_STAGES, PitchOver, Stage, UpperLaw,
 };
 use crate::math::DetMath;
+use crate::params as P;
 use crate::units::{G0_M_S2, deg_to_rad, km_to_m};
 
 /// Flight-path angle a pitch table's vertical start is turned to as the table leaves 90° (deg).
 pub const DEFAULT_TABLE_KICK_DEG: f64 = 89.9;
-/// Largest specific impulse accepted (s): above any chemical engine (H2/O2 vacuum ≈ 465 s) and
-/// leaving room for nuclear-thermal studies.
-const MAX_ISP_S: f64 = 1000.0;
 
 /// What the ascent validation needs to know of the rest of the file.
 pub(super) struct AscentContext {
@@ -68,25 +66,11 @@ impl ScenarioFile {
         for (i, f) in files.iter().enumerate() {
             stages.push(stage(i, f, ctx.surface_pressure_pa)?);
         }
-        let payload_kg = ranged(
-            "vehicle.payload_kg",
-            v.payload_kg.unwrap_or(0.0),
-            0.0,
-            false,
-            limits::MASS_KG,
-            "kg",
-        )?;
+        let payload_kg = P::VEHICLE_PAYLOAD.check(v.payload_kg.unwrap_or(0.0))?;
         let fairing = match (v.fairing_kg, v.fairing_jettison_altitude_km) {
             (Some(m), Some(h)) => Some(Fairing {
-                mass_kg: ranged("vehicle.fairing_kg", m, 0.0, true, limits::MASS_KG, "kg")?,
-                jettison_altitude_m: km_to_m(ranged(
-                    "vehicle.fairing_jettison_altitude_km",
-                    h,
-                    0.0,
-                    true,
-                    1.0e4,
-                    "km",
-                )?),
+                mass_kg: P::VEHICLE_FAIRING.check(m)?,
+                jettison_altitude_m: km_to_m(P::VEHICLE_FAIRING_JETTISON_ALTITUDE.check(h)?),
             }),
             (Some(_), None) => {
                 return Err(err(
@@ -166,14 +150,7 @@ impl ScenarioFile {
             &["gravity-turn", "pitch-table"],
         )?;
         let kick = match g.pitch_over_flight_path_deg {
-            Some(d) => Some(deg_to_rad(ranged(
-                "guidance.pitch_over_flight_path_deg",
-                d,
-                0.0,
-                true,
-                90.0,
-                "deg",
-            )?)),
+            Some(d) => Some(deg_to_rad(P::GUIDANCE_PITCH_OVER_FLIGHT_PATH.check(d)?)),
             None => None,
         };
         let lower = if kind == "gravity-turn" {
@@ -186,21 +163,16 @@ impl ScenarioFile {
             let given: Vec<PitchOver> = [
                 g.pitch_over_altitude_km
                     .map(|h| {
-                        ranged("guidance.pitch_over_altitude_km", h, 0.0, true, 1.0e3, "km")
+                        P::GUIDANCE_PITCH_OVER_ALTITUDE
+                            .check(h)
                             .map(|h| PitchOver::Altitude(km_to_m(h)))
                     })
                     .transpose()?,
                 g.pitch_over_time_s
-                    .map(|t| {
-                        ranged("guidance.pitch_over_time_s", t, 0.0, true, 1.0e4, "s")
-                            .map(PitchOver::Time)
-                    })
+                    .map(|t| P::GUIDANCE_PITCH_OVER_TIME.check(t).map(PitchOver::Time))
                     .transpose()?,
                 g.pitch_over_speed_m_s
-                    .map(|v| {
-                        ranged("guidance.pitch_over_speed_m_s", v, 0.0, true, 1.0e4, "m/s")
-                            .map(PitchOver::Speed)
-                    })
+                    .map(|v| P::GUIDANCE_PITCH_OVER_SPEED.check(v).map(PitchOver::Speed))
                     .transpose()?,
             ]
             .into_iter()
@@ -233,8 +205,8 @@ impl ScenarioFile {
             let mut points = Vec::new();
             for (i, p) in pts.iter().enumerate() {
                 let key = format!("guidance.pitch_table[{i}]");
-                let t = ranged(&key, p[0], 0.0, false, limits::TIME_S, "s")?;
-                let pitch = ranged(&key, p[1], -90.0, false, 90.0, "deg")?;
+                let t = P::GUIDANCE_PITCH_TABLE_TIME.check_at(&key, p[0])?;
+                let pitch = P::GUIDANCE_PITCH_TABLE_PITCH.check_at(&key, p[1])?;
                 if let Some(&(t_prev, _)) = points.last()
                     && t <= t_prev
                 {
@@ -308,33 +280,19 @@ impl ScenarioFile {
                 }
                 let law = if law == "explicit" {
                     UpperLaw::Explicit {
-                        target_altitude_m: km_to_m(ranged(
+                        target_altitude_m: km_to_m(P::GUIDANCE_TARGET_ALTITUDE.check(required(
                             "guidance.target_altitude_km",
-                            required(
-                                "guidance.target_altitude_km",
-                                g.target_altitude_km,
-                                "the target orbit's altitude in km",
-                            )?,
-                            0.0,
-                            true,
-                            1.0e5,
-                            "km",
-                        )?),
+                            g.target_altitude_km,
+                            "the target orbit's altitude in km",
+                        )?)?),
                     }
                 } else {
                     UpperLaw::FixedAttitude {
-                        pitch_rad: deg_to_rad(ranged(
+                        pitch_rad: deg_to_rad(P::GUIDANCE_UPPER_PITCH.check(required(
                             "guidance.upper_pitch_deg",
-                            required(
-                                "guidance.upper_pitch_deg",
-                                g.upper_pitch_deg,
-                                "the pitch above the horizon in degrees",
-                            )?,
-                            -90.0,
-                            false,
-                            90.0,
-                            "deg",
-                        )?),
+                            g.upper_pitch_deg,
+                            "the pitch above the horizon in degrees",
+                        )?)?),
                     }
                 };
                 Some((from as usize - 1, law))
@@ -347,25 +305,17 @@ impl ScenarioFile {
 /// One stage from its file entry; `surface_pa` is the pad's ambient pressure.
 fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, ScenarioError> {
     let key = |k: &str| format!("stages[{i}].{k}");
-    let propellant_kg = ranged(
+    let propellant_kg = P::STAGE_PROPELLANT.check_at(
         &key("propellant_kg"),
         required(
             &key("propellant_kg"),
             f.propellant_kg,
             "propellant mass in kg",
         )?,
-        0.0,
-        true,
-        limits::MASS_KG,
-        "kg",
     )?;
-    let dry_kg = ranged(
+    let dry_kg = P::STAGE_DRY.check_at(
         &key("dry_kg"),
         required(&key("dry_kg"), f.dry_kg, "dry (structural) mass in kg")?,
-        0.0,
-        true,
-        limits::MASS_KG,
-        "kg",
     )?;
     let (isp_vacuum_s, area) = match (f.isp_s, f.isp_vacuum_s) {
         (Some(isp), None) => {
@@ -375,17 +325,13 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
                     "applies with isp_vacuum_s (a thrust that changes with the ambient pressure)",
                 ));
             }
-            (ranged(&key("isp_s"), isp, 0.0, true, MAX_ISP_S, "s")?, 0.0)
+            (P::STAGE_ISP.check_at(&key("isp_s"), isp)?, 0.0)
         }
         (None, Some(isp)) => (
-            ranged(&key("isp_vacuum_s"), isp, 0.0, true, MAX_ISP_S, "s")?,
-            ranged(
+            P::STAGE_ISP_VACUUM.check_at(&key("isp_vacuum_s"), isp)?,
+            P::STAGE_NOZZLE_EXIT_AREA.check_at(
                 &key("nozzle_exit_area_m2"),
                 f.nozzle_exit_area_m2.unwrap_or(0.0),
-                0.0,
-                false,
-                limits::AREA_M2,
-                "m²",
             )?,
         ),
         (Some(_), Some(_)) => {
@@ -414,23 +360,16 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
         ));
     }
     let burn_given = match f.burn_time_s {
-        Some(t) => Some(ranged(
-            &key("burn_time_s"),
-            t,
-            0.0,
-            true,
-            limits::TIME_S,
-            "s",
-        )?),
+        Some(t) => Some(P::STAGE_BURN_TIME.check_at(&key("burn_time_s"), t)?),
         None => None,
     };
     let vacuum_thrust_n = if let Some(t) = f.thrust_kn {
         // With a pressure-dependent engine, thrust_kn is the thrust at the pad.
-        ranged(&key("thrust_kn"), t, 0.0, true, 1.0e6, "kN")? * 1e3 + surface_pa * area
+        P::STAGE_THRUST.check_at(&key("thrust_kn"), t)? * 1e3 + surface_pa * area
     } else if let Some(t) = f.thrust_vacuum_kn {
-        ranged(&key("thrust_vacuum_kn"), t, 0.0, true, 1.0e6, "kN")? * 1e3
+        P::STAGE_THRUST_VACUUM.check_at(&key("thrust_vacuum_kn"), t)? * 1e3
     } else if let Some(m) = f.mass_flow_kg_s {
-        ranged(&key("mass_flow_kg_s"), m, 0.0, true, 1.0e6, "kg/s")? * c
+        P::STAGE_MASS_FLOW.check_at(&key("mass_flow_kg_s"), m)? * c
     } else if let Some(t) = burn_given {
         propellant_kg / t * c
     } else {
@@ -461,13 +400,7 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
         vacuum_thrust_n,
         nozzle_exit_area_m2: area,
         burn_time_s,
-        coast_before_s: ranged(
-            &key("coast_before_s"),
-            f.coast_before_s.unwrap_or(0.0),
-            0.0,
-            false,
-            limits::TIME_S,
-            "s",
-        )?,
+        coast_before_s: P::STAGE_COAST_BEFORE
+            .check_at(&key("coast_before_s"), f.coast_before_s.unwrap_or(0.0))?,
     })
 }

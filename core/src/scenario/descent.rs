@@ -1,11 +1,12 @@
 //! Validation of the `[[parachutes]]` and `[descent_engine]` blocks.
 
-use super::checks::{choice, limits, ranged, required};
+use super::checks::{choice, ranged, required};
 use super::{ScenarioError, ScenarioFile};
 use crate::descent::{
     ApolloTargets, DeployTrigger, DescentEngine, DescentSystem, EngineLaw, Ignition,
     MAX_PARACHUTES, Parachute,
 };
+use crate::params as P;
 use crate::units::km_to_m;
 
 /// Filling time when a parachute gives none (s).
@@ -44,12 +45,10 @@ impl ScenarioFile {
             let key = |k: &str| format!("parachutes[{i}].{k}");
             let area_m2 = match (f.diameter_m, f.area_m2) {
                 (Some(d), None) => {
-                    let d = ranged(&key("diameter_m"), d, 0.0, true, 200.0, "m")?;
+                    let d = P::PARACHUTE_DIAMETER.check_at(&key("diameter_m"), d)?;
                     std::f64::consts::PI * d * d / 4.0
                 }
-                (None, Some(a)) => {
-                    ranged(&key("area_m2"), a, 0.0, true, limits::AREA_M2 * 3.0, "m²")?
-                }
+                (None, Some(a)) => P::PARACHUTE_AREA.check_at(&key("area_m2"), a)?,
                 (Some(_), Some(_)) => {
                     return Err(ScenarioError::new(
                         key("area_m2"),
@@ -63,17 +62,13 @@ impl ScenarioFile {
                     ));
                 }
             };
-            let cd = ranged(
+            let cd = P::PARACHUTE_DRAG_COEFFICIENT.check_at(
                 &key("drag_coefficient"),
                 required(
                     &key("drag_coefficient"),
                     f.drag_coefficient,
                     "the canopy's drag coefficient on its nominal area",
                 )?,
-                0.0,
-                true,
-                3.0,
-                "",
             )?;
             let given: Vec<&str> = [
                 ("deploy_mach", f.deploy_mach.is_some()),
@@ -93,22 +88,16 @@ impl ScenarioFile {
             .map(|(k, _)| *k)
             .collect();
             let trigger = match given.as_slice() {
-                ["deploy_mach"] => DeployTrigger::Mach(ranged(
-                    &key("deploy_mach"),
-                    f.deploy_mach.unwrap_or_default(),
-                    0.0,
-                    true,
-                    50.0,
-                    "",
-                )?),
-                ["deploy_dynamic_pressure_pa"] => DeployTrigger::DynamicPressure(ranged(
-                    &key("deploy_dynamic_pressure_pa"),
-                    f.deploy_dynamic_pressure_pa.unwrap_or_default(),
-                    0.0,
-                    true,
-                    1.0e7,
-                    "Pa",
-                )?),
+                ["deploy_mach"] => DeployTrigger::Mach(
+                    P::PARACHUTE_DEPLOY_MACH
+                        .check_at(&key("deploy_mach"), f.deploy_mach.unwrap_or_default())?,
+                ),
+                ["deploy_dynamic_pressure_pa"] => {
+                    DeployTrigger::DynamicPressure(P::PARACHUTE_DEPLOY_DYNAMIC_PRESSURE.check_at(
+                        &key("deploy_dynamic_pressure_pa"),
+                        f.deploy_dynamic_pressure_pa.unwrap_or_default(),
+                    )?)
+                }
                 ["deploy_altitude_km"] => DeployTrigger::Altitude(km_to_m(ranged(
                     &key("deploy_altitude_km"),
                     f.deploy_altitude_km.unwrap_or_default(),
@@ -117,28 +106,22 @@ impl ScenarioFile {
                     start_alt_km,
                     above_ground,
                 )?)),
-                ["deploy_time_s"] => DeployTrigger::Time(ranged(
-                    &key("deploy_time_s"),
-                    f.deploy_time_s.unwrap_or_default(),
-                    0.0,
-                    false,
-                    limits::TIME_S,
-                    "s",
-                )?),
+                ["deploy_time_s"] => DeployTrigger::Time(
+                    P::PARACHUTE_DEPLOY_TIME
+                        .check_at(&key("deploy_time_s"), f.deploy_time_s.unwrap_or_default())?,
+                ),
                 ["deploy_after_previous_s"] if i == 0 => {
                     return Err(ScenarioError::new(
                         key("deploy_after_previous_s"),
                         "the first parachute has no previous one: use deploy_time_s",
                     ));
                 }
-                ["deploy_after_previous_s"] => DeployTrigger::AfterPrevious(ranged(
-                    &key("deploy_after_previous_s"),
-                    f.deploy_after_previous_s.unwrap_or_default(),
-                    0.0,
-                    false,
-                    limits::TIME_S,
-                    "s",
-                )?),
+                ["deploy_after_previous_s"] => {
+                    DeployTrigger::AfterPrevious(P::PARACHUTE_DEPLOY_AFTER_PREVIOUS.check_at(
+                        &key("deploy_after_previous_s"),
+                        f.deploy_after_previous_s.unwrap_or_default(),
+                    )?)
+                }
                 [] => {
                     return Err(ScenarioError::new(
                         key("deploy_mach"),
@@ -189,23 +172,13 @@ impl ScenarioFile {
                 drag_area_m2: cd * area_m2,
                 drag_coefficient: cd,
                 trigger,
-                inflation_time_s: ranged(
+                inflation_time_s: P::PARACHUTE_INFLATION_TIME.check_at(
                     &key("inflation_time_s"),
                     f.inflation_time_s.unwrap_or(DEFAULT_INFLATION_TIME_S),
-                    0.0,
-                    false,
-                    600.0,
-                    "s",
                 )?,
                 jettison_mass_kg,
-                jettison_delay_s: ranged(
-                    &key("jettison_delay_s"),
-                    f.jettison_delay_s.unwrap_or(0.0),
-                    0.0,
-                    false,
-                    limits::TIME_S,
-                    "s",
-                )?,
+                jettison_delay_s: P::PARACHUTE_JETTISON_DELAY
+                    .check_at(&key("jettison_delay_s"), f.jettison_delay_s.unwrap_or(0.0))?,
                 release_altitude_m: match f.release_altitude_km {
                     Some(h) => Some(km_to_m(ranged(
                         &key("release_altitude_km"),
@@ -263,22 +236,16 @@ impl ScenarioFile {
         terrain_km: f64,
     ) -> Result<DescentEngine, ScenarioError> {
         let max_thrust_n = 1000.0
-            * ranged(
+            * P::ENGINE_THRUST.check(required(
                 "descent_engine.thrust_kn",
-                required("descent_engine.thrust_kn", e.thrust_kn, "full thrust in kN")?,
-                0.0,
-                true,
-                1.0e5,
-                "kN",
-            )?;
-        let isp_s = ranged(
+                e.thrust_kn,
+                "full thrust in kN",
+            )?)?;
+        let isp_s = P::ENGINE_ISP.check(required(
             "descent_engine.isp_s",
-            required("descent_engine.isp_s", e.isp_s, "specific impulse in s")?,
-            0.0,
-            true,
-            1.0e4,
-            "s",
-        )?;
+            e.isp_s,
+            "specific impulse in s",
+        )?)?;
         let propellant_kg = required(
             "descent_engine.propellant_kg",
             e.propellant_kg,
@@ -292,22 +259,8 @@ impl ScenarioFile {
                 ),
             ));
         }
-        let min_throttle = ranged(
-            "descent_engine.min_throttle",
-            e.min_throttle.unwrap_or(0.0),
-            0.0,
-            false,
-            1.0,
-            "",
-        )?;
-        let max_throttle = ranged(
-            "descent_engine.max_throttle",
-            e.max_throttle.unwrap_or(1.0),
-            0.0,
-            true,
-            1.0,
-            "",
-        )?;
+        let min_throttle = P::ENGINE_MIN_THROTTLE.check(e.min_throttle.unwrap_or(0.0))?;
+        let max_throttle = P::ENGINE_MAX_THROTTLE.check(e.max_throttle.unwrap_or(1.0))?;
         if min_throttle > max_throttle {
             return Err(ScenarioError::new(
                 "descent_engine.min_throttle",
@@ -335,14 +288,9 @@ impl ScenarioFile {
                 start_alt_km,
                 "km (above the terrain, up to the start altitude)",
             )?)),
-            ["ignite_speed_m_s"] => Ignition::Speed(ranged(
-                "descent_engine.ignite_speed_m_s",
-                e.ignite_speed_m_s.unwrap_or_default(),
-                0.0,
-                true,
-                1.0e3 * limits::SPEED_KM_S,
-                "m/s",
-            )?),
+            ["ignite_speed_m_s"] => Ignition::Speed(
+                P::ENGINE_IGNITE_SPEED.check(e.ignite_speed_m_s.unwrap_or_default())?,
+            ),
             ["ignite_throttle"] => Ignition::RequiredThrottle(ranged(
                 "descent_engine.ignite_throttle",
                 e.ignite_throttle.unwrap_or_default(),
@@ -373,14 +321,8 @@ impl ScenarioFile {
             ("touchdown_speed_m_s", e.touchdown_speed_m_s.is_some()),
         ];
         let guidance = if guidance == "apollo" {
-            let touchdown = ranged(
-                "descent_engine.touchdown_speed_m_s",
-                e.touchdown_speed_m_s.unwrap_or(DEFAULT_TOUCHDOWN_SPEED_M_S),
-                0.0,
-                true,
-                3.0,
-                "m/s",
-            )?;
+            let touchdown = P::ENGINE_TOUCHDOWN_SPEED
+                .check(e.touchdown_speed_m_s.unwrap_or(DEFAULT_TOUCHDOWN_SPEED_M_S))?;
             // The gate lies below where the engine lights (the start when lit at start).
             let lit_km = match ignition {
                 Ignition::Altitude(h) => crate::units::m_to_km(h),
@@ -404,14 +346,7 @@ impl ScenarioFile {
                     "m/s (the touchdown speed is the lower bound)",
                 )?,
                 gate_time_s: match e.gate_time_s {
-                    Some(t) => Some(ranged(
-                        "descent_engine.gate_time_s",
-                        t,
-                        10.0,
-                        false,
-                        limits::TIME_S,
-                        "s",
-                    )?),
+                    Some(t) => Some(P::ENGINE_GATE_TIME.check(t)?),
                     None => None,
                 },
                 touchdown_speed_m_s: touchdown,

@@ -3,8 +3,7 @@
 use super::{ScenarioError, ScenarioFile, SpreadFile};
 use crate::dispersion::{Dispersions, MAX_RUNS, Parameter, Spread};
 
-/// Default number of runs of a `[dispersions]` block that gives none.
-pub const DEFAULT_RUNS: usize = 1000;
+pub use crate::dispersion::DEFAULT_RUNS;
 
 impl ScenarioFile {
     /// The Monte Carlo, if the file has `[dispersions]`.
@@ -63,23 +62,20 @@ impl ScenarioFile {
     }
 }
 
-/// A spread's width: finite, ≥ 0, and below a bound that keeps the input meaningful.
+/// A spread's width: finite, ≥ 0, and at most its parameter's spread limit (the parameter
+/// table's, a bound that keeps the input meaningful).
 fn check(key: &str, v: f64, p: Parameter) -> Result<f64, ScenarioError> {
-    let max = match p {
-        Parameter::Speed => 5.0,
-        Parameter::FlightPath | Parameter::Heading | Parameter::Latitude => 30.0,
-        Parameter::Longitude | Parameter::Bank => 180.0,
-        Parameter::Mass => 1.0e8,
-        Parameter::DragCoefficient | Parameter::DensityFactor | Parameter::DensityGradient => 1.0,
-        Parameter::LiftToDrag => 3.0,
-        Parameter::NoseRadius => 10.0,
-    };
+    let max = p.param().spread_max.unwrap_or(0.0);
     if v.is_finite() && (0.0..=max).contains(&v) {
         Ok(v)
     } else {
         Err(ScenarioError::new(
             key,
-            format!("{v} is out of range: allowed [0, {max}] (a spread is not negative)"),
+            format!(
+                "{} is out of range: allowed [0, {}] (a spread is not negative)",
+                crate::params::number(v),
+                crate::params::number(max)
+            ),
         ))
     }
 }

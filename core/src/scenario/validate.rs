@@ -1,10 +1,11 @@
 //! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
 //! integrator (the atmosphere and vehicle blocks are in `vehicle_air.rs`).
 
-use super::checks::{DEFAULT_RTOL, RTOL_RANGE, choice, limits, ranged, required};
+use super::checks::{DEFAULT_RTOL, choice, limits, ranged, required};
 use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};
 use crate::gravity::GravityModel;
 use crate::integrate::Method;
+use crate::params as P;
 use crate::planet::{self, Planet};
 use crate::propagate::{StopAt, StopConditions};
 use crate::state::SphericalState;
@@ -51,16 +52,17 @@ impl ScenarioFile {
                 "missing block [start] (altitude_km, speed_km_s, flight_path_deg, …)",
             )
         })?;
-        let alt_km = ranged(
+        let alt_km = P::START_ALTITUDE.check(required(
             "start.altitude_km",
-            required("start.altitude_km", st.altitude_km, "start altitude in km")?,
-            0.0,
-            false,
-            limits::ALTITUDE_KM,
-            "km",
-        )?;
+            st.altitude_km,
+            "start altitude in km",
+        )?)?;
         // A launch vehicle may start from rest; anything else needs a speed for its 1/V terms.
-        let min_speed_km_s = if self.stages.is_some() { 0.0 } else { 0.001 };
+        let min_speed_km_s = if self.stages.is_some() {
+            P::START_SPEED.range.lo
+        } else {
+            P::MIN_ENTRY_SPEED_KM_S
+        };
         let speed_km_s = ranged(
             "start.speed_km_s",
             required(
@@ -73,42 +75,14 @@ impl ScenarioFile {
             limits::SPEED_KM_S,
             "km/s",
         )?;
-        let gamma_deg = ranged(
+        let gamma_deg = P::START_FLIGHT_PATH.check(required(
             "start.flight_path_deg",
-            required(
-                "start.flight_path_deg",
-                st.flight_path_deg,
-                "flight-path angle in degrees",
-            )?,
-            -90.0,
-            false,
-            90.0,
-            "deg",
-        )?;
-        let heading_deg = ranged(
-            "start.heading_deg",
-            st.heading_deg.unwrap_or(90.0),
-            -360.0,
-            false,
-            360.0,
-            "deg",
-        )?;
-        let lat_deg = ranged(
-            "start.latitude_deg",
-            st.latitude_deg.unwrap_or(0.0),
-            -90.0,
-            false,
-            90.0,
-            "deg",
-        )?;
-        let lon_deg = ranged(
-            "start.longitude_deg",
-            st.longitude_deg.unwrap_or(0.0),
-            -360.0,
-            false,
-            360.0,
-            "deg",
-        )?;
+            st.flight_path_deg,
+            "flight-path angle in degrees",
+        )?)?;
+        let heading_deg = P::START_HEADING.check(st.heading_deg.unwrap_or(90.0))?;
+        let lat_deg = P::START_LATITUDE.check(st.latitude_deg.unwrap_or(0.0))?;
+        let lon_deg = P::START_LONGITUDE.check(st.longitude_deg.unwrap_or(0.0))?;
 
         let frame = match choice(
             "start.frame",
@@ -160,9 +134,9 @@ impl ScenarioFile {
                 .as_ref()
                 .and_then(|s| s.terrain_altitude_km)
                 .unwrap_or(0.0),
-            0.0,
+            P::STOP_TERRAIN_ALTITUDE.range.lo,
             false,
-            10.0_f64.min(alt_km),
+            P::STOP_TERRAIN_ALTITUDE.range.hi.min(alt_km),
             "km (and below the start altitude)",
         )?;
         let descent = self.descent(vehicle.mass_kg, alt_km, terrain_km, planet)?;
@@ -241,14 +215,7 @@ impl ScenarioFile {
             )?)),
             None => None,
         };
-        let time_s = ranged(
-            "stop.time_s",
-            s.time_s.unwrap_or(10_800.0),
-            0.0,
-            true,
-            limits::TIME_S,
-            "s",
-        )?;
+        let time_s = P::STOP_TIME.check(s.time_s.unwrap_or(10_800.0))?;
         let max_steps = s.max_steps.unwrap_or(200_000);
         if !(1..=100_000_000).contains(&max_steps) {
             return Err(ScenarioError::new(
@@ -296,30 +263,16 @@ impl ScenarioFile {
                 step_s: ranged(
                     "integrator.step_s",
                     i.step_s.unwrap_or(0.1),
-                    0.0,
+                    P::INTEGRATOR_STEP.range.lo,
                     true,
-                    1.0e4,
-                    "s",
+                    P::RK4_MAX_STEP_S,
+                    P::INTEGRATOR_STEP.unit,
                 )?,
             }
         } else {
             Method::DormandPrince {
-                rtol: ranged(
-                    "integrator.rtol",
-                    i.rtol.unwrap_or(DEFAULT_RTOL),
-                    RTOL_RANGE[0],
-                    false,
-                    RTOL_RANGE[1],
-                    "",
-                )?,
-                max_step_s: ranged(
-                    "integrator.step_s",
-                    i.step_s.unwrap_or(30.0),
-                    0.0,
-                    true,
-                    1.0e5,
-                    "s",
-                )?,
+                rtol: P::INTEGRATOR_RTOL.check(i.rtol.unwrap_or(DEFAULT_RTOL))?,
+                max_step_s: P::INTEGRATOR_STEP.check(i.step_s.unwrap_or(30.0))?,
             }
         })
     }

@@ -1,8 +1,9 @@
 //! Validation of the `[atmosphere]` and `[vehicle]` blocks.
 
-use super::checks::{DEFAULT_EMISSIVITY, choice, limits, ranged, required, schedule};
+use super::checks::{DEFAULT_EMISSIVITY, choice, required, schedule};
 use super::{FileReader, ScenarioError, ScenarioFile};
 use crate::atmosphere::{Atmosphere, AtmosphereTable, Exponential, builtin_table};
+use crate::params as P;
 use crate::planet::Planet;
 use crate::units::{deg_to_rad, km_to_m};
 use crate::vehicle::{Bank, Drag, Schedule, Vehicle};
@@ -71,23 +72,13 @@ impl ScenarioFile {
                         ),
                     ));
                 }
-                let rho0 = ranged(
-                    "atmosphere.surface_density_kg_m3",
+                let rho0 = P::ATMOSPHERE_SURFACE_DENSITY.check(
                     a.surface_density_kg_m3
                         .unwrap_or(planet.exp_surface_density_kg_m3),
-                    0.0,
-                    true,
-                    1.0e4,
-                    "kg/m3",
                 )?;
-                let h_km = ranged(
-                    "atmosphere.scale_height_km",
+                let h_km = P::ATMOSPHERE_SCALE_HEIGHT.check(
                     a.scale_height_km
                         .unwrap_or(planet.exp_scale_height_m / 1000.0),
-                    0.0,
-                    true,
-                    1.0e3,
-                    "km",
                 )?;
                 let (gas, gamma) = if planet.gas_constant_j_kg_k > 0.0 {
                     (planet.gas_constant_j_kg_k, planet.heat_capacity_ratio)
@@ -169,14 +160,7 @@ impl ScenarioFile {
         })?;
         let mass = match stages_mass_kg {
             Some(m) => m,
-            None => ranged(
-                "vehicle.mass_kg",
-                required("vehicle.mass_kg", v.mass_kg, "mass in kg")?,
-                limits::MIN_MASS_KG,
-                false,
-                limits::MASS_KG,
-                "kg",
-            )?,
+            None => P::VEHICLE_MASS.check(required("vehicle.mass_kg", v.mass_kg, "mass in kg")?)?,
         };
         let area = match (v.reference_area_m2, v.diameter_m) {
             (Some(_), Some(_)) => {
@@ -185,26 +169,10 @@ impl ScenarioFile {
                     "give either reference_area_m2 or diameter_m, not both",
                 ));
             }
-            (Some(a), None) => Some(ranged(
-                "vehicle.reference_area_m2",
-                a,
-                limits::MIN_AREA_M2,
-                false,
-                limits::AREA_M2,
-                "m2",
-            )?),
-            (None, Some(d)) => Some(
-                std::f64::consts::PI / 4.0
-                    * ranged(
-                        "vehicle.diameter_m",
-                        d,
-                        limits::MIN_DIAMETER_M,
-                        false,
-                        100.0,
-                        "m",
-                    )?
-                    .powi(2),
-            ),
+            (Some(a), None) => Some(P::VEHICLE_REFERENCE_AREA.check(a)?),
+            (None, Some(d)) => {
+                Some(std::f64::consts::PI / 4.0 * P::VEHICLE_DIAMETER.check(d)?.powi(2))
+            }
             (None, None) => None,
         };
         let given = [
@@ -219,14 +187,7 @@ impl ScenarioFile {
             ));
         }
         let (area, drag) = if let Some(beta) = v.ballistic_coefficient_kg_m2 {
-            let beta = ranged(
-                "vehicle.ballistic_coefficient_kg_m2",
-                beta,
-                limits::MIN_BALLISTIC_KG_M2,
-                false,
-                1.0e6,
-                "kg/m2",
-            )?;
+            let beta = P::VEHICLE_BALLISTIC_COEFFICIENT.check(beta)?;
             // β = m/(C_D S): with no area given, S = 1 m² carries C_D = m/β.
             let s = area.unwrap_or(1.0);
             let cd = mass / (beta * s);
@@ -242,8 +203,8 @@ impl ScenarioFile {
                 let pts = schedule(
                     "vehicle.drag_mach_table",
                     t,
-                    (0.0, 100.0, ""),
-                    (1e-6, 10.0, ""),
+                    &P::VEHICLE_DRAG_MACH_TABLE_MACH,
+                    &P::VEHICLE_DRAG_MACH_TABLE_DRAG_COEFFICIENT,
                 )?;
                 Drag::MachTable(
                     Schedule::new(&pts)
@@ -255,18 +216,11 @@ impl ScenarioFile {
                     v.drag_coefficient,
                     "drag coefficient (or ballistic_coefficient_kg_m2, or drag_mach_table)",
                 )?;
-                Drag::Constant(ranged("vehicle.drag_coefficient", cd, 0.0, true, 10.0, "")?)
+                Drag::Constant(P::VEHICLE_DRAG_COEFFICIENT.check(cd)?)
             };
             (s, drag)
         };
-        let ld = ranged(
-            "vehicle.lift_to_drag",
-            v.lift_to_drag.unwrap_or(0.0),
-            -5.0,
-            false,
-            5.0,
-            "",
-        )?;
+        let ld = P::VEHICLE_LIFT_TO_DRAG.check(v.lift_to_drag.unwrap_or(0.0))?;
         let bank_given = [
             v.bank_deg.is_some(),
             v.bank_schedule_time.is_some(),
@@ -287,8 +241,8 @@ impl ScenarioFile {
             let pts = schedule(
                 "vehicle.bank_schedule_time",
                 t,
-                (0.0, limits::TIME_S, "s"),
-                (-180.0, 180.0, "deg"),
+                &P::VEHICLE_BANK_SCHEDULE_TIME,
+                &P::VEHICLE_BANK,
             )?;
             Bank::ByTime(
                 Schedule::new(&to_rad(pts, 1.0))
@@ -298,50 +252,24 @@ impl ScenarioFile {
             let pts = schedule(
                 "vehicle.bank_schedule_speed",
                 t,
-                (0.0, limits::SPEED_KM_S, "km/s"),
-                (-180.0, 180.0, "deg"),
+                &P::VEHICLE_BANK_SCHEDULE_SPEED,
+                &P::VEHICLE_BANK,
             )?;
             Bank::BySpeed(
                 Schedule::new(&to_rad(pts, 1000.0))
                     .map_err(|e| ScenarioError::new("vehicle.bank_schedule_speed", e))?,
             )
         } else {
-            Bank::Constant(deg_to_rad(ranged(
-                "vehicle.bank_deg",
-                v.bank_deg.unwrap_or(0.0),
-                -180.0,
-                false,
-                180.0,
-                "deg",
-            )?))
+            Bank::Constant(deg_to_rad(
+                P::VEHICLE_BANK.check(v.bank_deg.unwrap_or(0.0))?,
+            ))
         };
         // Physical lower bounds: the heat flux grows as 1/√R_n and the wall temperature as
         // ε^(−1/4), so a 1e-320 m nose or emissivity wrote an infinite flux or temperature.
-        let nose = ranged(
-            "vehicle.nose_radius_m",
-            v.nose_radius_m.unwrap_or(1.0),
-            1e-3,
-            false,
-            100.0,
-            "m",
-        )?;
-        let emissivity = ranged(
-            "vehicle.emissivity",
-            v.emissivity.unwrap_or(DEFAULT_EMISSIVITY),
-            0.01,
-            false,
-            1.0,
-            "",
-        )?;
+        let nose = P::VEHICLE_NOSE_RADIUS.check(v.nose_radius_m.unwrap_or(1.0))?;
+        let emissivity = P::VEHICLE_EMISSIVITY.check(v.emissivity.unwrap_or(DEFAULT_EMISSIVITY))?;
         let under_canopy = match v.drag_area_under_canopy_m2 {
-            Some(a) => Some(ranged(
-                "vehicle.drag_area_under_canopy_m2",
-                a,
-                0.0,
-                false,
-                limits::AREA_M2,
-                "m²",
-            )?),
+            Some(a) => Some(P::VEHICLE_DRAG_AREA_UNDER_CANOPY.check(a)?),
             None => None,
         };
         Ok(Vehicle {
