@@ -152,7 +152,7 @@ impl AppState {
     pub(crate) fn monte_carlo_figure(&self) -> Option<Figure> {
         let run = self.monte_carlo.as_ref().filter(|r| r.done())?;
         let faint: Vec<_> = (0..run.results.len().min(FAINT_RUNS))
-            .map(|i| run.mc.trajectory(i))
+            .filter_map(|i| run.mc.trajectory(i))
             .collect();
         Some(Figure::monte_carlo(
             &self.current,
@@ -168,7 +168,9 @@ impl AppState {
 
 /// The results: peak g's mean, σ and 99th percentile, the footprint's axes.
 fn summary_lines(run: &McRun) -> McSummary {
-    let g: Vec<f64> = run.results.iter().map(|r| r.outcome.values[0]).collect();
+    let g: Vec<f64> = crate::sim::dispersion::flown(&run.results)
+        .map(|o| o.values[0])
+        .collect();
     McSummary {
         runs: run.results.len(),
         peak_g: statistics(&g).map(|s| (s.mean, s.std, s.p99)),

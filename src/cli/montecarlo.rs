@@ -129,7 +129,9 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
         "outcome", "nominal", "mean", "std", "p01", "p50", "p99"
     );
     for (k, name) in OUTCOMES.iter().enumerate() {
-        let v: Vec<f64> = results.iter().map(|r| r.outcome.values[k]).collect();
+        let v: Vec<f64> = crate::sim::dispersion::flown(&results)
+            .map(|o| o.values[k])
+            .collect();
         if let Some(s) = statistics(&v) {
             let _ = writeln!(
                 o,
@@ -180,7 +182,7 @@ fn footprint_png(
     use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
     let nominal = mc.base.run();
     let faint: Vec<_> = (0..results.len().min(FAINT_RUNS))
-        .map(|i| mc.trajectory(i))
+        .filter_map(|i| mc.trajectory(i))
         .collect();
     let fig = Figure::monte_carlo(
         &nominal,

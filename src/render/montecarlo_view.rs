@@ -15,7 +15,7 @@ use super::theme::Theme;
 use crate::i18n::{Lang, name_in, planet_in, tr, trf};
 use crate::sim::Trajectory;
 use crate::sim::dispersion::{
-    FOOTPRINT_SIGMA, MonteCarlo, OUTCOMES, Parameter, RunResult, statistics,
+    FOOTPRINT_SIGMA, MonteCarlo, OUTCOMES, Outcome, Parameter, RunResult, flown, statistics,
 };
 
 /// What a Monte Carlo plot draws.
@@ -135,13 +135,18 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
 
 /// The dispersed input whose deviations correlate most with the peak deceleration, and r.
 fn strongest_input(mc: &MonteCarlo, results: &[RunResult]) -> Option<(Parameter, f64)> {
-    let g: Vec<f64> = results.iter().map(|r| r.outcome.values[0]).collect();
+    // The runs that flew (a refused run has no outcome to correlate).
+    let results: Vec<(&RunResult, &Outcome)> = results
+        .iter()
+        .filter_map(|r| r.flown().map(|o| (r, o)))
+        .collect();
+    let g: Vec<f64> = results.iter().map(|(_, o)| o.values[0]).collect();
     let sg = statistics(&g)?;
     mc.dispersions
         .spreads
         .iter()
         .filter_map(|(p, _)| {
-            let x: Vec<f64> = results.iter().map(|r| r.draw.of(*p)).collect();
+            let x: Vec<f64> = results.iter().map(|(r, _)| r.draw.of(*p)).collect();
             let sx = statistics(&x)?;
             if sx.std == 0.0 || sg.std == 0.0 {
                 return None;
@@ -178,9 +183,8 @@ impl Figure {
         let radius_km = nominal.world.planet.radius_m / 1e3;
         let idx = |name: &str| OUTCOMES.iter().position(|n| *n == name).unwrap_or(0);
         let (ilat, ilon) = (idx("final_latitude_deg"), idx("final_longitude_deg"));
-        let ends: Vec<(f64, f64)> = results
-            .iter()
-            .map(|r| (r.outcome.values[ilat], r.outcome.values[ilon]))
+        let ends: Vec<(f64, f64)> = flown(results)
+            .map(|o| (o.values[ilat], o.values[ilon]))
             .collect();
         let fp = mc.footprint(results, FOOTPRINT_SIGMA);
         {
@@ -225,19 +229,14 @@ impl Figure {
                 .collect()
         };
         let nominal_end = plane(&[(mc.nominal.values[ilat], mc.nominal.values[ilon])])[0];
-        let column = |k: usize| {
-            results
-                .iter()
-                .map(|r| r.outcome.values[k])
-                .collect::<Vec<_>>()
-        };
+        let column = |k: usize| flown(results).map(|o| o.values[k]).collect::<Vec<_>>();
         let g = column(0);
         let q = column(idx("heat_load_j_cm2"));
         let strongest = strongest_input(mc, results);
         let scatter: Vec<[f64; 2]> = strongest.map_or_else(Vec::new, |(p, _)| {
             results
                 .iter()
-                .map(|r| [r.draw.of(p), r.outcome.values[0]])
+                .filter_map(|r| r.flown().map(|o| [r.draw.of(p), o.values[0]]))
                 .collect()
         });
         let spec =

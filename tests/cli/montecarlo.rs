@@ -106,7 +106,7 @@ fn a_zero_spread_reproduces_the_nominal_run_bit_for_bit() {
         };
         let nominal = sc.run();
         for i in 0..3 {
-            let t = sc.dispersed(&d.draw(i)).run();
+            let t = sc.dispersed(&d.draw(i)).unwrap().run();
             assert_eq!(t.digest(), nominal.digest(), "{id} run {i}");
         }
     }

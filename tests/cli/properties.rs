@@ -219,7 +219,13 @@ proptest! {
         let mc = MonteCarlo::new(&s, d);
         let runs = mc.runs(0..6);
         let json = mc.summary_json(&runs);
-        let nulls = json_null_paths(&json);
+        // The footprint needs two end points: null when fewer runs flew (the others refused,
+        // a dispersed value out of its key's range).
+        let flown = json["flown"].as_u64().unwrap_or(0);
+        let nulls: Vec<String> = json_null_paths(&json)
+            .into_iter()
+            .filter(|p| !(p == "footprint" && flown < 2))
+            .collect();
         prop_assert!(nulls.is_empty(), "nulls at {nulls:?} in the Monte Carlo of\n{text}");
         for (row, line) in mc.runs_csv(&runs).lines().enumerate().skip(1) {
             for field in line.split(',') {

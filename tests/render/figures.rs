@@ -158,7 +158,7 @@ fn snapshot_montecarlo_figure() {
     d.runs = 300;
     let mc = MonteCarlo::new(&sc, d);
     let results = mc.runs(0..300);
-    let faint: Vec<_> = (0..20).map(|i| mc.trajectory(i)).collect();
+    let faint: Vec<_> = (0..20).filter_map(|i| mc.trajectory(i)).collect();
     let fig = Figure::monte_carlo(
         &sc.run(),
         &mc,

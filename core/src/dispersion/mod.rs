@@ -11,7 +11,7 @@
 mod outcome;
 mod statistics;
 
-pub use outcome::{OUTCOMES, Outcome, RunResult};
+pub use outcome::{OUTCOMES, Outcome, RunResult, flown};
 pub use statistics::{Footprint, Statistics, footprint, statistics, tangent_plane_km};
 
 use rand::{RngExt, SeedableRng};
@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::math::DetMath;
 
-use super::scenario::Scenario;
+use super::scenario::{Scenario, ScenarioError};
 use super::vehicle::{Bank, Drag};
 
 /// At most this many runs in one Monte Carlo.
@@ -199,18 +199,21 @@ impl Dispersions {
     }
 
     /// The default spread of a scenario without `[dispersions]`: 1 000 runs, seed 1, σ of
-    /// 10 m/s in speed, 0.1° in flight-path angle and heading, 1 % in mass, 3 % in C_D, 5 % in
+    /// 10 m/s in speed (none for a launch vehicle, which starts from rest), 0.1° in flight-path angle and heading, 1 % in mass, 3 % in C_D, 5 % in
     /// density (the spread of the density about a standard atmosphere at entry altitudes), and for
     /// a lifting vehicle 0.01 in L/D and 2° in bank.
     pub fn default_for(sc: &Scenario) -> Self {
         let v = &sc.world.vehicle;
-        let mut spreads = vec![
-            (Parameter::Speed, Spread::Normal(0.01)),
+        // A launch vehicle starts from rest on its pad: no speed to disperse (a drawn negative
+        // speed would be refused, as a file's would).
+        let speed = (sc.world.ascent.is_none()).then_some((Parameter::Speed, Spread::Normal(0.01)));
+        let mut spreads: Vec<(Parameter, Spread)> = speed.into_iter().collect();
+        spreads.extend([
             (Parameter::FlightPath, Spread::Normal(0.1)),
             (Parameter::Heading, Spread::Normal(0.1)),
             (Parameter::Mass, Spread::Normal(0.01 * v.mass_kg)),
             (Parameter::DragCoefficient, Spread::Normal(0.03)),
-        ];
+        ]);
         if v.lift_to_drag > 0.0 {
             spreads.push((Parameter::LiftToDrag, Spread::Normal(0.01)));
             spreads.push((Parameter::Bank, Spread::Normal(2.0)));
@@ -226,60 +229,104 @@ impl Dispersions {
 
 impl Scenario {
     /// This scenario with the deviations `d` applied (SI inside: the deviations are in the
-    /// parameters' edge units and converted here). Quantities that must stay positive are kept
-    /// above a floor (mass 1 % of nominal, nose radius 1 mm, C_D factor 0.01, density factor 0.01).
-    pub fn dispersed(&self, d: &Draw) -> Scenario {
+    /// parameters' edge units and converted here), validated like a file: a dispersed value
+    /// outside its key's range in the parameter table is an error naming the key, never
+    /// clamped (the run is refused and counted as such).
+    pub fn dispersed(&self, d: &Draw) -> Result<Scenario, ScenarioError> {
+        use crate::params as P;
         use crate::units::{deg_to_rad, km_to_m};
         let mut s = self.clone();
         s.name = self.name.clone();
+        let given = |p: Parameter| d.deviations.iter().any(|(q, _)| *q == p);
         let st = &mut s.start;
-        st.speed_m_s = (st.speed_m_s + km_to_m(d.of(Parameter::Speed))).max(1.0);
+        st.speed_m_s += km_to_m(d.of(Parameter::Speed));
         st.flight_path_rad += deg_to_rad(d.of(Parameter::FlightPath));
         st.heading_rad += deg_to_rad(d.of(Parameter::Heading));
-        st.lat_rad = (st.lat_rad + deg_to_rad(d.of(Parameter::Latitude)))
-            .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+        st.lat_rad += deg_to_rad(d.of(Parameter::Latitude));
         st.lon_rad += deg_to_rad(d.of(Parameter::Longitude));
+        if given(Parameter::Speed) {
+            // A launch vehicle may start from rest; an entry needs a speed for its 1/V terms.
+            let lo = if s.world.ascent.is_some() {
+                P::START_SPEED.range.lo
+            } else {
+                P::MIN_ENTRY_SPEED_KM_S
+            };
+            P::check_range(
+                P::START_SPEED.key,
+                crate::units::m_to_km(st.speed_m_s),
+                P::Range {
+                    lo,
+                    ..P::START_SPEED.range
+                },
+                P::START_SPEED.unit,
+            )?;
+        }
+        for (p, v) in [
+            (Parameter::FlightPath, st.flight_path_rad),
+            (Parameter::Heading, st.heading_rad),
+            (Parameter::Latitude, st.lat_rad),
+            (Parameter::Longitude, st.lon_rad),
+        ] {
+            if given(p) {
+                p.param().check_si_at(p.param().key, v)?;
+            }
+        }
         let v = &mut s.world.vehicle;
         let dm = d.of(Parameter::Mass);
         if dm != 0.0 {
-            let m = (v.mass_kg + dm).max(0.01 * v.mass_kg);
+            let m = P::VEHICLE_MASS.check(v.mass_kg + dm)?;
             v.mass_kg = m;
             s.start.mass_kg = m;
         }
-        let f = (1.0 + d.of(Parameter::DragCoefficient)).max(0.01);
-        if f != 1.0 {
+        let x = d.of(Parameter::DragCoefficient);
+        if x != 0.0 {
+            let f = 1.0 + P::DISPERSED_DRAG_COEFFICIENT_FACTOR.check(x)?;
             v.drag = match &v.drag {
-                Drag::Constant(cd) => Drag::Constant(cd * f),
+                Drag::Constant(cd) => Drag::Constant(P::VEHICLE_DRAG_COEFFICIENT.check(cd * f)?),
                 Drag::MachTable(t) => {
                     let mut t = t.clone();
-                    t.y.iter_mut().for_each(|y| *y *= f);
+                    for y in t.y.iter_mut() {
+                        *y = P::VEHICLE_DRAG_MACH_TABLE_DRAG_COEFFICIENT
+                            .check_at("vehicle.drag_mach_table", *y * f)?;
+                    }
                     Drag::MachTable(t)
                 }
             };
         }
-        v.lift_to_drag = (v.lift_to_drag + d.of(Parameter::LiftToDrag)).max(0.0);
+        if given(Parameter::LiftToDrag) {
+            v.lift_to_drag =
+                P::VEHICLE_LIFT_TO_DRAG.check(v.lift_to_drag + d.of(Parameter::LiftToDrag))?;
+        }
         let db = deg_to_rad(d.of(Parameter::Bank));
         if db != 0.0 {
+            let bank = |b: f64| P::VEHICLE_BANK.check_si_at(P::VEHICLE_BANK.key, b + db);
             v.bank = match &v.bank {
-                Bank::Constant(b) => Bank::Constant(b + db),
+                Bank::Constant(b) => Bank::Constant(bank(*b)?),
                 Bank::ByTime(t) => {
                     let mut t = t.clone();
-                    t.y.iter_mut().for_each(|y| *y += db);
+                    for y in t.y.iter_mut() {
+                        *y = bank(*y)?;
+                    }
                     Bank::ByTime(t)
                 }
                 Bank::BySpeed(t) => {
                     let mut t = t.clone();
-                    t.y.iter_mut().for_each(|y| *y += db);
+                    for y in t.y.iter_mut() {
+                        *y = bank(*y)?;
+                    }
                     Bank::BySpeed(t)
                 }
             };
         }
-        v.nose_radius_m = (v.nose_radius_m + d.of(Parameter::NoseRadius)).max(1e-3);
+        if given(Parameter::NoseRadius) {
+            v.nose_radius_m =
+                P::VEHICLE_NOSE_RADIUS.check(v.nose_radius_m + d.of(Parameter::NoseRadius))?;
+        }
         s.world.density_scale = crate::world::DensityScale {
-            factor: (1.0 + d.of(Parameter::DensityFactor)).max(0.01),
-            per_m: d.of(Parameter::DensityGradient) / 100.0e3,
+            factor: 1.0 + P::DISPERSED_DENSITY_FACTOR.check(d.of(Parameter::DensityFactor))?,
+            per_m: P::DISPERSED_DENSITY_GRADIENT.check(d.of(Parameter::DensityGradient))? / 100.0e3,
         };
-        s
+        Ok(s)
     }
 }
 
@@ -314,17 +361,23 @@ impl MonteCarlo {
     /// Run `index`: its draw, its flight, its outcomes.
     pub fn run(&self, index: usize) -> RunResult {
         let draw = self.dispersions.draw(index);
-        let t = self.base.dispersed(&draw).run();
+        let outcome = self
+            .base
+            .dispersed(&draw)
+            .map(|sc| Outcome::of(&sc.run(), self.reference, self.base.world.planet.radius_m));
         RunResult {
             index,
-            outcome: Outcome::of(&t, self.reference, self.base.world.planet.radius_m),
+            outcome,
             draw,
         }
     }
 
-    /// The trajectory of run `index` (for drawing).
-    pub fn trajectory(&self, index: usize) -> crate::Trajectory {
-        self.base.dispersed(&self.dispersions.draw(index)).run()
+    /// The trajectory of run `index` (for drawing); `None` for a refused run.
+    pub fn trajectory(&self, index: usize) -> Option<crate::Trajectory> {
+        self.base
+            .dispersed(&self.dispersions.draw(index))
+            .ok()
+            .map(|sc| sc.run())
     }
 
     /// The runs of `range`, in order.
@@ -335,11 +388,12 @@ impl MonteCarlo {
     /// The summary of `results` (in index order) as the JSON of `edla montecarlo`:
     /// `runs`, `seed`, `statistics` (per outcome {mean, std, p01, p50, p99, min, max}),
     /// `footprint` (the 3σ ellipse of the end points), `stop_reasons` (counts), `nominal`,
-    /// `dispersions` (each spread).
+    /// `dispersions` (each spread), `flown` and `refused` (the runs refused, by the key whose
+    /// dispersed value left its range); the statistics are the flown runs'.
     pub fn summary_json(&self, results: &[RunResult]) -> serde_json::Value {
         let mut stats = serde_json::Map::new();
         for (k, name) in OUTCOMES.iter().enumerate() {
-            let v: Vec<f64> = results.iter().map(|r| r.outcome.values[k]).collect();
+            let v: Vec<f64> = flown(results).map(|o| o.values[k]).collect();
             if let Some(s) = statistics(&v) {
                 stats.insert(
                     name.to_string(),
@@ -358,14 +412,20 @@ impl MonteCarlo {
             }
         }
         let mut reasons: Vec<(&str, usize)> = Vec::new();
-        for r in results {
-            match reasons
-                .iter_mut()
-                .find(|(k, _)| *k == r.outcome.stop_reason)
-            {
+        for o in flown(results) {
+            match reasons.iter_mut().find(|(k, _)| *k == o.stop_reason) {
                 Some((_, n)) => *n += 1,
-                None => reasons.push((r.outcome.stop_reason, 1)),
+                None => reasons.push((o.stop_reason, 1)),
             }
+        }
+        // Refused runs, counted by the key whose dispersed value left its range.
+        let mut refused = serde_json::Map::new();
+        for e in results.iter().filter_map(|r| r.outcome.as_ref().err()) {
+            let n = refused
+                .get(&e.key)
+                .and_then(serde_json::Value::as_u64)
+                .unwrap_or(0);
+            refused.insert(e.key.clone(), (n + 1).into());
         }
         let nominal: serde_json::Map<String, serde_json::Value> = OUTCOMES
             .iter()
@@ -387,6 +447,8 @@ impl MonteCarlo {
             "dispersed_inputs": inputs,
             "footprint": self.footprint(results, FOOTPRINT_SIGMA),
             "stop_reasons": reasons.iter().map(|(k, n)| (k.to_string(), serde_json::Value::from(*n))).collect::<serde_json::Map<_, _>>(),
+            "flown": flown(results).count(),
+            "refused": refused,
             "nominal": nominal,
         })
     }
@@ -398,9 +460,8 @@ impl MonteCarlo {
             OUTCOMES.iter().position(|n| *n == "final_longitude_deg"),
         );
         let (lat, lon) = (lat?, lon?);
-        let pts: Vec<(f64, f64)> = results
-            .iter()
-            .map(|r| (r.outcome.values[lat], r.outcome.values[lon]))
+        let pts: Vec<(f64, f64)> = flown(results)
+            .map(|o| (o.values[lat], o.values[lon]))
             .collect();
         footprint(
             &pts,
@@ -409,7 +470,8 @@ impl MonteCarlo {
         )
     }
 
-    /// The per-run table as CSV: index, each dispersed input's deviation, each outcome, the stop.
+    /// The per-run table as CSV: index, each dispersed input's deviation, each outcome, the
+    /// stop, and for a refused run empty outcomes, `refused` and the key that was out of range.
     pub fn runs_csv(&self, results: &[RunResult]) -> String {
         use std::fmt::Write as _;
         let mut out = String::from("run");
@@ -419,16 +481,24 @@ impl MonteCarlo {
         for name in OUTCOMES {
             let _ = write!(out, ",{name}");
         }
-        out.push_str(",stop_reason\n");
+        out.push_str(",stop_reason,refused_key\n");
         for r in results {
             let _ = write!(out, "{}", r.index);
             for (_, v) in &r.draw.deviations {
                 let _ = write!(out, ",{v}");
             }
-            for v in r.outcome.values {
-                let _ = write!(out, ",{v}");
+            match &r.outcome {
+                Ok(o) => {
+                    for v in o.values {
+                        let _ = write!(out, ",{v}");
+                    }
+                    let _ = writeln!(out, ",{},", o.stop_reason);
+                }
+                Err(e) => {
+                    out.push_str(&",".repeat(OUTCOMES.len()));
+                    let _ = writeln!(out, ",refused,{}", e.key);
+                }
             }
-            let _ = writeln!(out, ",{}", r.outcome.stop_reason);
         }
         out
     }

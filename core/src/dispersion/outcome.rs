@@ -3,6 +3,7 @@
 
 use super::Draw;
 use crate::math::DetMath;
+use crate::scenario::ScenarioError;
 use crate::trajectory::Trajectory;
 use crate::units::{j_m2_to_j_cm2, m_to_km, rad_to_deg, w_m2_to_w_cm2};
 
@@ -36,8 +37,21 @@ pub struct RunResult {
     pub index: usize,
     /// The deviations.
     pub draw: Draw,
-    /// The outcomes.
-    pub outcome: Outcome,
+    /// The outcomes; or why the run was refused: a dispersed value outside its key's range,
+    /// validated as a file's would be (the error names the key).
+    pub outcome: Result<Outcome, ScenarioError>,
+}
+
+impl RunResult {
+    /// The outcomes of a run that flew.
+    pub fn flown(&self) -> Option<&Outcome> {
+        self.outcome.as_ref().ok()
+    }
+}
+
+/// The outcomes of the runs of `results` that flew, in order.
+pub fn flown(results: &[RunResult]) -> impl Iterator<Item = &Outcome> {
+    results.iter().filter_map(RunResult::flown)
 }
 
 impl Outcome {

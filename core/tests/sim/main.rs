@@ -10,6 +10,7 @@ mod cartesian_crosscheck;
 mod continuous_output;
 mod descent;
 mod digests;
+mod dispersion;
 mod entry_theory;
 mod events;
 mod kepler;
