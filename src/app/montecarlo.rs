@@ -80,14 +80,18 @@ pub struct McRun {
 }
 
 /// What the panel says of a finished Monte Carlo.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct McSummary {
-    /// Runs flown.
+    /// Runs in (flown or refused).
     pub runs: usize,
     /// Peak g's mean, σ and 99th percentile.
     pub peak_g: Option<(f64, f64, f64)>,
     /// The footprint ellipse's semi-axes (km) at the panel's σ.
     pub footprint_km: Option<(f64, f64)>,
+    /// Runs refused (a dispersed value out of its key's range).
+    pub refused: usize,
+    /// The keys that refused them.
+    pub refused_keys: Vec<String>,
 }
 
 impl McRun {
@@ -178,7 +182,20 @@ fn summary_lines(run: &McRun) -> McSummary {
             .mc
             .footprint(&run.results, crate::sim::dispersion::FOOTPRINT_SIGMA)
             .map(|f| (f.semi_major_km, f.semi_minor_km)),
+        refused: run.results.iter().filter(|r| r.flown().is_none()).count(),
+        refused_keys: refused_keys(&run.results),
     }
+}
+
+/// The keys whose dispersed values refused runs, each once, in the order first met.
+fn refused_keys(results: &[crate::sim::dispersion::RunResult]) -> Vec<String> {
+    let mut keys: Vec<String> = Vec::new();
+    for e in results.iter().filter_map(|r| r.outcome.as_ref().err()) {
+        if !keys.contains(&e.key) {
+            keys.push(e.key.clone());
+        }
+    }
+    keys
 }
 
 /// The results' lines, in `l`.
@@ -201,6 +218,13 @@ fn summary_text(s: &McSummary, l: super::i18n::Lang) -> Vec<String> {
             l,
             "montecarlo.footprint",
             &[("a", &format!("{a:.1}")), ("b", &format!("{b:.1}"))],
+        ));
+    }
+    if s.refused > 0 {
+        out.push(trf(
+            l,
+            "montecarlo.refused",
+            &[("n", &s.refused), ("keys", &s.refused_keys.join(", "))],
         ));
     }
     out

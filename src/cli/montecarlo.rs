@@ -152,6 +152,17 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
             f.orientation_deg
         );
     }
+    let refused = &summary["refused"];
+    if let Some(by_key) = refused.as_object().filter(|m| !m.is_empty()) {
+        let n: u64 = by_key.values().filter_map(serde_json::Value::as_u64).sum();
+        let keys: Vec<String> = by_key.iter().map(|(k, v)| format!("{k}: {v}")).collect();
+        let _ = writeln!(
+            o,
+            "\n{n} runs refused, a dispersed value out of its range ({}); the statistics are the {} flown",
+            keys.join(", "),
+            summary["flown"]
+        );
+    }
     let _ = writeln!(
         o,
         "wrote {}, {}",
