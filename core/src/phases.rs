@@ -10,7 +10,9 @@ use crate::math::DetMath;
 /// A marked instant of an entry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Phase {
-    /// `entry-interface`, `deceleration-onset`, `peak-heat-flux`, `peak-deceleration`,
+    /// `entry-interface`, `deceleration-onset`, `peak-heat-flux` (the convective,
+    /// Sutton–Graves, peak), `peak-total-heat-flux` (convective plus radiative, where the
+    /// planet has a radiative relation and the run met radiation), `peak-deceleration`,
     /// `hypersonic-end`, `subsonic` or `end`.
     pub name: &'static str,
     /// Time (s).
@@ -46,6 +48,10 @@ pub struct Skip {
     pub apogee_altitude_m: Option<f64>,
     /// Whether the apogee is beyond the entry interface (the vehicle left the atmosphere).
     pub left_atmosphere: bool,
+    /// Whether the skip-out leaves on an open (hyperbolic or parabolic) orbit: it has no
+    /// apogee, so `apogee_altitude_m` and `apogee_time_s` are null (the orbit section says it
+    /// the same way).
+    pub escape: bool,
 }
 
 impl Trajectory {
@@ -78,11 +84,14 @@ impl Trajectory {
         ev("hypersonic-end", EventKind::HypersonicEnd);
         ev("subsonic", EventKind::Subsonic);
         let s = &self.summary;
-        for (name, p) in [
-            ("peak-heat-flux", &s.peak_heat_flux),
-            ("peak-deceleration", &s.peak_deceleration),
+        // The total's peak is a mark of its own only where radiation adds to the convection.
+        let radiative = s.peak_radiative_heat_flux.value > 0.0;
+        for (name, p, shown) in [
+            ("peak-heat-flux", &s.peak_heat_flux, true),
+            ("peak-total-heat-flux", &s.peak_total_heat_flux, radiative),
+            ("peak-deceleration", &s.peak_deceleration, true),
         ] {
-            if p.value > 0.0 {
+            if shown && p.value > 0.0 {
                 out.push(Phase {
                     name,
                     time_s: p.t_s,
@@ -150,6 +159,7 @@ impl Trajectory {
                 apogee_time_s: Some(a.t_s),
                 apogee_altitude_m: Some(a.alt_m),
                 left_atmosphere: a.alt_m >= start_alt,
+                escape: false,
             });
         }
         // Climbing at the end: the apoapsis of the osculating orbit (inertial velocity).
@@ -175,6 +185,7 @@ impl Trajectory {
             apogee_time_s: None,
             apogee_altitude_m: apogee,
             left_atmosphere: true,
+            escape: apogee.is_none(),
         })
     }
 }

@@ -163,7 +163,8 @@ fn equilibrium_glide_range_and_time() {
 }
 
 /// Phase events fire at their thresholds (to the root finder's precision): 0.05 g at the onset,
-/// Mach 5 at the end of the hypersonic phase.
+/// Mach 5 at the end of the hypersonic phase; the convective and the total heat flux peaks are
+/// marked apart.
 #[test]
 fn phase_events_at_their_thresholds() {
     let sc = edla_core::preset("stardust").unwrap().scenario();
@@ -183,6 +184,8 @@ fn phase_events_at_their_thresholds() {
         [
             "entry-interface",
             "deceleration-onset",
+            // At 12.6 km/s radiation adds to the convection: the total peaks 0.8 s earlier.
+            "peak-total-heat-flux",
             "peak-heat-flux",
             "peak-deceleration",
             "hypersonic-end",
@@ -482,4 +485,41 @@ fn second_correlation_peak_is_located() {
         p >= dense * (1.0 - 1e-9) && (p / dense - 1.0).abs() < 1e-6,
         "{p} {dense}"
     );
+}
+
+/// A skip-out onto an open orbit says so: at 15 km/s, above Earth's escape speed (11.2 km/s
+/// at the surface, less at 120 km), a lifting capsule grazing the top of the air leaves on a
+/// hyperbola, with no apogee to write (the JSON's nulls are explained by `escape`).
+#[test]
+fn a_skip_out_onto_a_hyperbola_is_an_escape() {
+    let sc = Scenario::from_toml(
+        r#"
+planet = "earth"
+model = "non-rotating"
+[atmosphere]
+kind = "us76"
+[start]
+altitude_km = 120.0
+speed_km_s = 15.0
+flight_path_deg = -2.0
+[vehicle]
+mass_kg = 5000.0
+reference_area_m2 = 12.0
+drag_coefficient = 1.3
+lift_to_drag = 0.4
+"#,
+        None,
+    )
+    .unwrap();
+    let t = sc.run();
+    assert_eq!(t.stop_reason.id(), "skip-out");
+    let skip = t.first_skip().expect("a skip");
+    assert!(skip.escape, "{skip:?}");
+    assert_eq!(skip.apogee_altitude_m, None);
+    let j = t.summary_json();
+    assert_eq!(j["skip"]["escape"], true, "{}", j["skip"]);
+    // A skip that stays bound has an apogee and no escape (Apollo's skip preset).
+    let a = edla_core::preset("apollo-skip").unwrap().scenario().run();
+    let s = a.first_skip().expect("apollo-skip skips");
+    assert!(!s.escape && s.apogee_altitude_m.is_some(), "{s:?}");
 }
