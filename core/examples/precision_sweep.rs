@@ -5,6 +5,10 @@
 //! total and DKR heat-flux peaks, peak dynamic pressure, convective and total heat loads
 //! (`-` where the preset has none).
 
+// A command-line tool over the core, not the core: it may read its arguments and the
+// environment (core/clippy.toml bans that inside the core).
+#![allow(clippy::disallowed_methods)]
+
 use edla_core::trajectory::Summary;
 
 fn with_rtol(sc: &edla_core::Scenario, rtol: f64) -> edla_core::Scenario {

@@ -1,6 +1,10 @@
 //! Flies a preset many times, for profiling the core (e.g. under `valgrind --tool=callgrind`):
-//! `cargo run --release --example propagate_loop -- fire-ii 200`. `RTOL=1e-6` flies it at
+//! `cargo run --release -p edla-core --example propagate_loop -- fire-ii 200`. `RTOL=1e-6` flies it at
 //! that relative tolerance instead of the preset's (what a looser tolerance would save).
+
+// A command-line tool over the core, not the core: it may read its arguments and the
+// environment (core/clippy.toml bans that inside the core).
+#![allow(clippy::disallowed_methods)]
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
