@@ -1,6 +1,6 @@
 //! The summary's error against an rtol = 1e-11 run, per preset and tolerance, with the number
 //! of right-hand-side evaluations (to tune the integrator):
-//! `cargo run --release --example precision_sweep -- [PRESET…]`, tolerances from `RTOLS`
+//! `cargo run --release -p edla-core --example precision_sweep -- [PRESET…]`, tolerances from `RTOLS`
 //! (comma-separated, default 1e-6,1e-7,4e-8,1e-8). Columns: peak g, convective, radiative,
 //! total and DKR heat-flux peaks, peak dynamic pressure, convective and total heat loads
 //! (`-` where the preset has none).
