@@ -257,8 +257,20 @@ pub fn tauber_sutton_nose_radius_ok(nose_radius_m: f64) -> bool {
     (0.3..=3.0).contains(&nose_radius_m)
 }
 
+/// The speeds (m/s) a Tauber–Sutton relation was fitted over: 10–16 km/s for Earth (Tauber &
+/// Sutton 1991; its f(V) table starts at 9 km/s, where radiation begins); for Mars its f(V)
+/// table's own span, 6–9 km/s (the paper gives no separate range: estimated from the table).
+pub fn tauber_sutton_speed_range_m_s(gas: RadiativeGas) -> (f64, f64) {
+    match gas {
+        RadiativeGas::EarthAir => (10.0e3, 16.0e3),
+        RadiativeGas::MarsCo2 => (F_MARS[0].0, F_MARS[F_MARS.len() - 1].0),
+    }
+}
+
 /// Whether a free-stream density (kg/m³) lies in the range Tauber & Sutton fitted: 6.66e-5 to
-/// 6.31e-4 for Earth, 1e-4 to 1e-3 for Mars.
+/// 6.31e-4 for Earth (the paper's); 1e-4 to 1e-3 for Mars, an estimate of the densities of its
+/// Mars cases, which the paper does not state as a range (so are the nose radii, 0.3–3 m, for
+/// Mars).
 pub fn tauber_sutton_density_ok(gas: RadiativeGas, rho_kg_m3: f64) -> bool {
     match gas {
         RadiativeGas::EarthAir => (6.66e-5..=6.31e-4).contains(&rho_kg_m3),

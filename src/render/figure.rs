@@ -15,7 +15,7 @@ use super::path_colour::PathQuantity;
 use super::plots::{Curve, CurveStyle, PlotKind, PlotMarker, PlotSpec, Series, show_plot};
 use super::scene::GlobeScene;
 use super::theme::Theme;
-use super::theory_view::{theory_applies, theory_curve, theory_note};
+use super::theory_view::{no_closed_form_note, theory_applies, theory_curve, theory_note};
 use crate::sim::theory::report::TheoryReport;
 use crate::sim::trajectory::{Peak, Sample, Summary, Trajectory};
 use crate::sim::units::{j_m2_to_j_cm2, m_to_km, w_m2_to_w_cm2};
@@ -178,6 +178,7 @@ impl Figure {
         let v0 = current.start_speed_m_s;
         let point =
             |kind: PlotKind, x: &Sample| kind.point_on(x, &traj.nondimensional(x), v0, log_time);
+        let first_theory_plot = plots_list.iter().position(|&k| theory_applies(k));
         let plots = plots_list
             .iter()
             .enumerate()
@@ -213,6 +214,11 @@ impl Figure {
                 {
                     plot_curves.insert(1, tc.clone());
                     note = theory_note(rep, kind, lang);
+                } else if let Some(rep) = &options.theory
+                    && Some(index) == first_theory_plot
+                {
+                    // Asked for, but outside every closed form's domain: say why, once.
+                    note = no_closed_form_note(rep, lang);
                 }
                 if let Some(r) = &descent
                     && let Some(line) = descent_note(kind, traj, r, lang)

@@ -52,7 +52,7 @@ pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind, lang: Lang) -> Opt
     let (q, unit) = match kind {
         PlotKind::Deceleration => match rep.regime {
             "ballistic" => ("peak_deceleration_g", "g"),
-            _ => ("final_deceleration_g", "g"),
+            _ => ("hypersonic_end_deceleration_g", "g"),
         },
         PlotKind::HeatFlux => ("peak_heat_flux_w_cm2", "W/cm²"),
         PlotKind::AltitudeSpeed => match rep.regime {
@@ -64,7 +64,7 @@ pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind, lang: Lang) -> Opt
     let r = rep.row(q)?;
     let what = match q {
         "peak_deceleration_g" | "peak_heat_flux_w_cm2" => "figure.theory.peak",
-        "final_deceleration_g" => "figure.theory.at_the_end",
+        "hypersonic_end_deceleration_g" => "figure.theory.at_mach_5",
         "peak_deceleration_altitude_km" => "figure.theory.peak_g_altitude",
         _ => "figure.theory.range",
     };
@@ -79,4 +79,14 @@ pub(crate) fn theory_note(rep: &TheoryReport, kind: PlotKind, lang: Lang) -> Opt
             ("diff", &format!("{:+.1}", r.difference_percent)),
         ],
     ))
+}
+
+/// The line under the first plot that would show a closed form, when none applies: why, from
+/// the report's first remark (a glide that never settles, an ascent, no atmosphere, …).
+pub(crate) fn no_closed_form_note(rep: &TheoryReport, lang: Lang) -> Option<String> {
+    if rep.closed_form.is_some() {
+        return None;
+    }
+    let why = rep.notes_in(lang).into_iter().next()?;
+    Some(trf(lang, "figure.theory.does_not_apply", &[("why", &why)]))
 }

@@ -9,7 +9,7 @@ use super::fit::{ExponentialFit, fit};
 use super::glide::EquilibriumGlide;
 use crate::heating::{
     RadiativeGas, tauber_sutton_density_ok, tauber_sutton_min_speed_m_s,
-    tauber_sutton_nose_radius_ok,
+    tauber_sutton_nose_radius_ok, tauber_sutton_speed_range_m_s,
 };
 use crate::math::DetMath;
 use crate::trajectory::{Peak, Sample, Trajectory};
@@ -17,6 +17,16 @@ use crate::units::{G0_M_S2, j_m2_to_j_cm2, m_s2_to_g, m_to_km, w_m2_to_w_cm2};
 
 /// Mach number at which the hypersonic C_D of a Mach table is read for β.
 const HYPERSONIC_MACH_FOR_BETA: f64 = 20.0;
+
+/// The equilibrium glide's domain: a flight that settles near γ ≈ 0. Its median |γ| over the
+/// hypersonic phase (every sample above Mach 5) must be at most this (deg): the
+/// glide drops sin γ and takes cos γ = 1, which at 5° is within 0.4 %. The presets' gliders
+/// fly 0.6° (Shuttle), 1.6° (Soyuz), 2.5° (Apollo), 3.3° (Apollo's skip); MSL's steep lifting
+/// entry (−15.5°, L/D 0.24) flies 11.9° and never settles.
+pub const GLIDE_MAX_MEDIAN_FLIGHT_PATH_DEG: f64 = 5.0;
+
+/// Mach number that ends the hypersonic phase, where the glide's deceleration is compared.
+const HYPERSONIC_END_MACH: f64 = 5.0;
 
 /// Which closed form applies.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -166,6 +176,17 @@ fn radiative_note(traj: &Trajectory, gas: RadiativeGas) -> Note {
             vec![("rn", rn.to_string())],
         ));
     }
+    let (v_lo, v_hi) = tauber_sutton_speed_range_m_s(gas);
+    if !(v_lo..=v_hi).contains(&p.speed_m_s) {
+        note.outside.push(Note::new(
+            "speed_outside",
+            vec![
+                ("v", format!("{:.2}", m_to_km(p.speed_m_s))),
+                ("lo", format!("{}", m_to_km(v_lo))),
+                ("hi", format!("{}", m_to_km(v_hi))),
+            ],
+        ));
+    }
     if !tauber_sutton_density_ok(gas, rho) {
         note.outside.push(Note::new(
             "density_outside",
@@ -296,6 +317,35 @@ impl TheoryReport {
                 notes,
             );
         }
+        // The glide's domain: a flight that settles near γ ≈ 0 through its hypersonic phase.
+        let mut gammas: Vec<f64> = traj
+            .samples
+            .iter()
+            .filter(|x| x.mach > HYPERSONIC_END_MACH)
+            .map(|x| x.flight_path_rad.abs().to_degrees())
+            .collect();
+        gammas.sort_by(f64::total_cmp);
+        if let Some(&median) = gammas.get(gammas.len() / 2)
+            && median > GLIDE_MAX_MEDIAN_FLIGHT_PATH_DEG
+        {
+            return none(
+                Note::new(
+                    "glide_not_settled",
+                    vec![
+                        ("gamma", format!("{median:.1}")),
+                        ("max", format!("{GLIDE_MAX_MEDIAN_FLIGHT_PATH_DEG}")),
+                    ],
+                ),
+                notes,
+            );
+        }
+        if !matches!(v.bank, crate::vehicle::Bank::Constant(_)) {
+            // The closed form flies one bank; the run a programme.
+            notes.push(Note::new(
+                "bank_varies",
+                vec![("bank", format!("{:.1}", bank0.to_degrees()))],
+            ));
+        }
         let g = EquilibriumGlide {
             vertical_lift_to_drag: vertical_ld,
             lift_to_drag: v.lift_to_drag,
@@ -313,22 +363,31 @@ impl TheoryReport {
             ));
         }
         let v0c = v0.min(0.999 * g.circular_speed_m_s());
-        // Where the run first slows to the glide's start speed.
-        let (t0c, d0c) = traj
+        // Where the run first slows to the glide's start speed: range, time and heat load are
+        // compared from there, the closed form's start.
+        let (t0c, d0c, q0c) = traj
             .samples
             .iter()
             .find(|x| x.speed_m_s <= v0c)
-            .map_or((0.0, 0.0), |x| (x.t_s, x.downrange_m));
+            .map_or((0.0, 0.0, 0.0), |x| {
+                (x.t_s, x.downrange_m, x.heat_load_j_m2)
+            });
         let vf = f.speed_m_s;
         let mut rows = Vec::new();
         if let (Some(r), Some(t)) = (g.range_m(v0c, vf), g.time_s(v0c, vf)) {
             rows.push(row("range_km", m_to_km(r), m_to_km(f.downrange_m - d0c)));
             rows.push(row("time_s", t, f.t_s - t0c));
         }
+        // The deceleration where the hypersonic phase ends (Mach 5), the glide's last
+        // stretch: at the stop it would be a canopy's or the ground's.
+        let end = traj
+            .event(crate::event::EventKind::HypersonicEnd)
+            .and_then(|e| traj.sample_at(e.t_s))
+            .unwrap_or(*f);
         rows.push(row(
-            "final_deceleration_g",
-            m_s2_to_g(g.sensed_deceleration_m_s2(f.alt_m)),
-            f.deceleration_g,
+            "hypersonic_end_deceleration_g",
+            m_s2_to_g(g.sensed_deceleration_m_s2(end.alt_m)),
+            end.deceleration_g,
         ));
         if let Some((k, rn)) = heat {
             let (q, vq) = g.peak_heat_flux(k, rn, v0c);
@@ -346,7 +405,7 @@ impl TheoryReport {
                 row(
                     "heat_load_j_cm2",
                     j_m2_to_j_cm2(g.heat_load_j_m2(k, rn, v0c, vf)),
-                    j_m2_to_j_cm2(s.heat_load_j_m2),
+                    j_m2_to_j_cm2(s.heat_load_j_m2 - q0c),
                 ),
             ]);
         }

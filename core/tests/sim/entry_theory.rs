@@ -523,3 +523,79 @@ lift_to_drag = 0.4
     let s = a.first_skip().expect("apollo-skip skips");
     assert!(!s.escape && s.apogee_altitude_m.is_some(), "{s:?}");
 }
+
+/// Tauber–Sutton's Earth relation was fitted over 10–16 km/s: a light probe entering at
+/// 10.2 km/s peaks in radiation at 9.8 km/s, below it, and the theory report says so by key.
+#[test]
+fn a_radiative_peak_above_the_fitted_speeds_is_noted() {
+    let sc = Scenario::from_toml(
+        r#"
+planet = "earth"
+model = "non-rotating"
+[atmosphere]
+kind = "us76"
+[start]
+altitude_km = 120.0
+speed_km_s = 10.2
+flight_path_deg = -12.0
+[vehicle]
+mass_kg = 50.0
+diameter_m = 0.8
+drag_coefficient = 1.0
+nose_radius_m = 0.5
+"#,
+        None,
+    )
+    .unwrap();
+    let t = sc.run();
+    let p = &t.summary.peak_radiative_heat_flux;
+    assert!(
+        p.value > 0.0 && p.speed_m_s < 10.0e3,
+        "peak at {} m/s",
+        p.speed_m_s
+    );
+    let rep = TheoryReport::of(&t);
+    let rad = rep
+        .notes
+        .iter()
+        .find(|n| n.key == "radiative")
+        .expect("a radiative note");
+    assert!(
+        rad.outside.iter().any(|o| o.key == "speed_outside"),
+        "{:?}",
+        rad.outside
+    );
+    // FIRE II's radiative peak (11.3 km/s) is inside the fitted speeds.
+    let fire = TheoryReport::of(&edla_core::preset("fire-ii").unwrap().scenario().run());
+    let rad = fire.notes.iter().find(|n| n.key == "radiative").unwrap();
+    assert!(!rad.outside.iter().any(|o| o.key == "speed_outside"));
+}
+
+/// The glide's domain: MSL's steep lifting entry (−15.5°, L/D 0.24) never settles near γ ≈ 0,
+/// so no closed form is offered (it was +1284 % on range); the Shuttle's glide keeps one.
+#[test]
+fn a_closed_form_outside_its_domain_is_not_offered() {
+    let msl = TheoryReport::of(&edla_core::preset("msl").unwrap().scenario().run());
+    assert_eq!(msl.regime, "none");
+    assert_eq!(msl.notes[0].key, "glide_not_settled", "{:?}", msl.notes);
+    let gamma: f64 = msl.notes[0].vars[0].1.parse().unwrap();
+    assert!(gamma > edla_core::theory::report::GLIDE_MAX_MEDIAN_FLIGHT_PATH_DEG);
+    let shuttle = TheoryReport::of(&edla_core::preset("shuttle").unwrap().scenario().run());
+    assert_eq!(shuttle.regime, "equilibrium-glide");
+    // Its bank programme is noted (the closed form flies the bank at the start).
+    assert!(shuttle.notes.iter().any(|n| n.key == "bank_varies"));
+    // The heat load is compared from the glide's start: Apollo enters at 1.35 of circular
+    // speed, and the load before it slows to circular is not the closed form's.
+    let apollo_run = edla_core::preset("apollo").unwrap().scenario().run();
+    let apollo = TheoryReport::of(&apollo_run);
+    let q = apollo.row("heat_load_j_cm2").unwrap();
+    let whole = edla_core::units::j_m2_to_j_cm2(apollo_run.summary.heat_load_j_m2);
+    assert!(q.numerical < 0.6 * whole, "{} of {whole}", q.numerical);
+    // The deceleration is compared at Mach 5, not under the canopies at splashdown.
+    let d = apollo.row("hypersonic_end_deceleration_g").unwrap();
+    let m5 = apollo_run
+        .event(edla_core::event::EventKind::HypersonicEnd)
+        .unwrap();
+    let at = apollo_run.sample_at(m5.t_s).unwrap();
+    assert!((d.numerical - at.deceleration_g).abs() < 1e-12);
+}
