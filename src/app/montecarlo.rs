@@ -9,7 +9,9 @@ use web_time::Instant;
 use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::render::{Figure, Theme};
-use crate::sim::dispersion::{Dispersions, MonteCarlo, RunResult, statistics};
+use crate::sim::dispersion::{
+    Dispersions, FOOTPRINT_SIGMA, MonteCarlo, RunResult, ellipse_probability, statistics,
+};
 
 /// Runs drawn faintly behind the nominal one.
 const FAINT_RUNS: usize = 20;
@@ -217,7 +219,15 @@ fn summary_text(s: &McSummary, l: super::i18n::Lang) -> Vec<String> {
         out.push(trf(
             l,
             "montecarlo.footprint",
-            &[("a", &format!("{a:.1}")), ("b", &format!("{b:.1}"))],
+            &[
+                ("sigma", &format!("{FOOTPRINT_SIGMA:.0}")),
+                (
+                    "p",
+                    &format!("{:.1}", 100.0 * ellipse_probability(FOOTPRINT_SIGMA)),
+                ),
+                ("a", &format!("{a:.1}")),
+                ("b", &format!("{b:.1}")),
+            ],
         ));
     }
     if s.refused > 0 {

@@ -30,6 +30,10 @@ pub struct MonteCarloArgs {
     /// Folder for summary.json, runs.csv and footprint.png.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// The footprint ellipse holding this fraction of a 2-D Gaussian cloud, in (0, 1)
+    /// (default: the 3σ ellipse, 98.9 %; 0.9973, a 1-D 3σ interval's fraction, gives k = 3.44).
+    #[arg(long, value_name = "P")]
+    pub footprint_probability: Option<f64>,
 }
 
 /// Flies the runs of `mc` on `threads` threads, reporting each finished run to `progress`;
@@ -91,7 +95,12 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
     std::fs::create_dir_all(&a.out)
         .map_err(|e| CliError(format!("--out: cannot create {}: {e}", a.out.display())))?;
     let t0 = std::time::Instant::now();
-    let mc = MonteCarlo::new(&sc, d);
+    let mut mc = MonteCarlo::new(&sc, d);
+    if let Some(p) = a.footprint_probability {
+        mc = mc
+            .with_footprint_probability(p)
+            .map_err(|e| CliError(format!("--footprint-probability: {e}")))?;
+    }
     let bar = indicatif::ProgressBar::new(mc.dispersions.runs as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {per_sec}, eta {eta}")
@@ -140,11 +149,13 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
             );
         }
     }
-    if let Some(f) = mc.footprint(&results, crate::sim::dispersion::FOOTPRINT_SIGMA) {
+    if let Some(f) = mc.footprint(&results, mc.footprint_sigma) {
         let _ = writeln!(
             o,
-            "\nfootprint ({}σ): centre {:.4}°, {:.4}°, {:.2} × {:.2} km, major axis {:.1}° from North",
+            "\nfootprint ({:.2}σ, {:.1} % of a Gaussian cloud; {} runs that landed or reached the stop): centre {:.4}°, {:.4}°, {:.2} × {:.2} km, major axis {:.1}° from North",
             f.sigma,
+            100.0 * f.probability,
+            f.runs,
             f.center_latitude_deg,
             f.center_longitude_deg,
             f.semi_major_km,

@@ -15,7 +15,7 @@ use super::theme::Theme;
 use crate::i18n::{Lang, name_in, planet_in, tr, trf};
 use crate::sim::Trajectory;
 use crate::sim::dispersion::{
-    FOOTPRINT_SIGMA, MonteCarlo, OUTCOMES, Outcome, Parameter, RunResult, flown, statistics,
+    MonteCarlo, OUTCOMES, Outcome, Parameter, RunResult, ellipse_probability, flown, statistics,
 };
 
 /// What a Monte Carlo plot draws.
@@ -27,8 +27,19 @@ pub struct McPlotData {
     pub points: Vec<[f64; 2]>,
     /// The footprint's ellipse.
     pub ellipse: Vec<[f64; 2]>,
+    /// Its k (standard deviations, a Mahalanobis distance in the plane).
+    pub sigma: f64,
     /// The nominal run (its value at x for a histogram).
     pub nominal: [f64; 2],
+}
+
+/// The footprint's k as the figure writes it: `3`, or `3.44` when it is not whole.
+fn sigma_text(k: f64) -> String {
+    if (k - k.round()).abs() < 1e-9 {
+        format!("{k:.0}")
+    } else {
+        format!("{k:.2}")
+    }
 }
 
 /// Decimals that show a spread of `std` to two significant digits.
@@ -113,7 +124,10 @@ pub fn draw_mc(p: &mut PlotUi<'_>, kind: PlotKind, d: &McPlotData, theme: &Theme
                         trf(
                             lang,
                             "figure.mc.ellipse",
-                            &[("sigma", &format!("{FOOTPRINT_SIGMA:.0}"))],
+                            &[
+                                ("sigma", &sigma_text(d.sigma)),
+                                ("p", &format!("{:.1}", 100.0 * ellipse_probability(d.sigma))),
+                            ],
                         ),
                         PlotPoints::from(d.ellipse.clone()),
                     )
@@ -186,7 +200,7 @@ impl Figure {
         let ends: Vec<(f64, f64)> = flown(results)
             .map(|o| (o.values[ilat], o.values[ilon]))
             .collect();
-        let fp = mc.footprint(results, FOOTPRINT_SIGMA);
+        let fp = mc.footprint(results, mc.footprint_sigma);
         {
             let scene = std::sync::Arc::make_mut(&mut fig.scene);
             scene.faint_paths = faint.iter().map(|t| scene.lifted_path(t, 150)).collect();
@@ -215,7 +229,7 @@ impl Figure {
                 &[
                     ("planet", &planet_in(lang, &nominal.world.planet)),
                     ("km", &format!("{across_km:.0}")),
-                    ("sigma", &FOOTPRINT_SIGMA),
+                    ("sigma", &sigma_text(mc.footprint_sigma)),
                 ],
             ));
         }
@@ -280,6 +294,7 @@ impl Figure {
                     ellipse: fp.map_or_else(Vec::new, |f| {
                         f.outline_km(91).into_iter().map(|(e, n)| [e, n]).collect()
                     }),
+                    sigma: fp.map_or(0.0, |f| f.sigma),
                     nominal: nominal_end,
                     ..Default::default()
                 },
@@ -288,6 +303,8 @@ impl Figure {
                         lang,
                         "figure.mc.footprint_note",
                         &[
+                            ("sigma", &sigma_text(f.sigma)),
+                            ("p", &format!("{:.1}", 100.0 * f.probability)),
                             ("a", &format!("{:.2}", f.semi_major_km)),
                             ("b", &format!("{:.2}", f.semi_minor_km)),
                             ("angle", &format!("{:.0}", f.orientation_deg)),
@@ -361,6 +378,8 @@ impl Figure {
                     lang,
                     "figure.mc.footprint",
                     &[
+                        ("sigma", &sigma_text(f.sigma)),
+                        ("p", &format!("{:.1}", 100.0 * f.probability)),
                         ("a", &format!("{:.1}", f.semi_major_km)),
                         ("b", &format!("{:.1}", f.semi_minor_km)),
                         ("place", &place),

@@ -5,7 +5,10 @@
 use std::sync::atomic::AtomicBool;
 
 use edla::cli::montecarlo::run_parallel;
-use edla::sim::dispersion::{Dispersions, MonteCarlo, Parameter, Spread, footprint, statistics};
+use edla::sim::dispersion::{
+    Dispersions, MonteCarlo, Parameter, Spread, ellipse_probability, ellipse_sigma_for, footprint,
+    statistics,
+};
 use edla::sim::{Scenario, preset};
 
 fn fire(runs: usize) -> MonteCarlo {
@@ -148,6 +151,55 @@ fn the_footprint_ellipse_recovers_a_known_covariance() {
     assert!(
         (f.center_latitude_deg - 10.0).abs() < 0.01 && (f.center_longitude_deg - 20.0).abs() < 0.01
     );
+    // The 3σ ellipse of a 2-D Gaussian holds 1 − e^(−9/2) = 98.89 % of it, not 99.7 %: count the
+    // cloud's points inside (binomial error √(p(1 − p)/N) = 5e-4; 4 of them allowed).
+    assert!((f.probability - (1.0 - (-4.5f64).exp())).abs() < 1e-15);
+    let (sa, ca) = f.orientation_deg.to_radians().sin_cos();
+    let inside = edla::sim::dispersion::tangent_plane_km(
+        &pts,
+        (f.center_latitude_deg, f.center_longitude_deg),
+        r_km,
+    )
+    .iter()
+    .filter(|(e, n)| {
+        let (along, across) = (e * sa + n * ca, e * ca - n * sa);
+        (along / f.semi_major_km).powi(2) + (across / f.semi_minor_km).powi(2) <= 1.0
+    })
+    .count() as f64
+        / pts.len() as f64;
+    assert!((inside - 0.98889).abs() < 4.0 * 5.2e-4, "{inside}");
+    // A probability asked for: 0.9973 (a 1-D 3σ interval's) is the 3.44σ ellipse, 0.997 3.41σ.
+    assert!((ellipse_sigma_for(0.9973) - 3.4393).abs() < 1e-4);
+    assert!((ellipse_sigma_for(0.997) - 3.4086).abs() < 1e-4);
+    assert!((ellipse_probability(ellipse_sigma_for(0.95)) - 0.95).abs() < 1e-12);
+}
+
+/// The footprint is built from the runs that landed or reached the stop: Apollo's skip preset
+/// stops at its skip-out, which ends nowhere a footprint means, so no footprint, and every run
+/// counted apart by its stop.
+#[test]
+fn skip_outs_are_left_out_of_the_footprint_and_counted() {
+    let sc = preset("apollo-skip").unwrap().scenario();
+    let mut d = Dispersions::default_for(&sc);
+    d.runs = 4;
+    let mc = MonteCarlo::new(&sc, d);
+    let runs = mc.runs(0..4);
+    assert!(
+        runs.iter()
+            .all(|r| r.flown().unwrap().stop_reason == "skip-out")
+    );
+    let j = mc.summary_json(&runs);
+    assert!(j["footprint"].is_null(), "{}", j["footprint"]);
+    assert_eq!(j["footprint_excluded"]["skip-out"], 4);
+    // FIRE II's runs reach their stop altitude: all in its footprint, none excluded.
+    let sc = preset("fire-ii").unwrap().scenario();
+    let mut d = Dispersions::default_for(&sc);
+    d.runs = 4;
+    let mc = MonteCarlo::new(&sc, d);
+    let runs = mc.runs(0..4);
+    let j = mc.summary_json(&runs);
+    assert_eq!(j["footprint"]["runs"], 4);
+    assert_eq!(j["footprint_excluded"], serde_json::json!({}));
 }
 
 #[test]

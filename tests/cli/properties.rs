@@ -219,12 +219,17 @@ proptest! {
         let mc = MonteCarlo::new(&s, d);
         let runs = mc.runs(0..6);
         let json = mc.summary_json(&runs);
-        // The footprint needs two end points: null when fewer runs flew (the others refused,
-        // a dispersed value out of its key's range).
+        // The footprint needs two end points: null when fewer runs landed or reached the stop
+        // (the others refused, a dispersed value out of its key's range, or excluded: a
+        // skip-out, a time limit).
         let flown = json["flown"].as_u64().unwrap_or(0);
+        let excluded: u64 = json["footprint_excluded"]
+            .as_object()
+            .map_or(0, |m| m.values().filter_map(serde_json::Value::as_u64).sum());
+        let in_footprint = flown.saturating_sub(excluded);
         let nulls: Vec<String> = json_null_paths(&json)
             .into_iter()
-            .filter(|p| !(p == "footprint" && flown < 2))
+            .filter(|p| !(p == "footprint" && in_footprint < 2))
             .collect();
         prop_assert!(nulls.is_empty(), "nulls at {nulls:?} in the Monte Carlo of\n{text}");
         for (row, line) in mc.runs_csv(&runs).lines().enumerate().skip(1) {

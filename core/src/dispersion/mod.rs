@@ -12,7 +12,10 @@ mod outcome;
 mod statistics;
 
 pub use outcome::{OUTCOMES, Outcome, RunResult, flown};
-pub use statistics::{Footprint, Statistics, footprint, statistics, tangent_plane_km};
+pub use statistics::{
+    Footprint, Statistics, ellipse_probability, ellipse_sigma_for, footprint, statistics,
+    tangent_plane_km,
+};
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -342,6 +345,9 @@ pub struct MonteCarlo {
     pub nominal: Outcome,
     /// The nominal start (latitude, longitude, heading; rad): the along/cross-track reference.
     reference: (f64, f64, f64),
+    /// k of the footprint ellipse the summary reports ([`FOOTPRINT_SIGMA`] unless set by
+    /// [`MonteCarlo::with_footprint_probability`]).
+    pub footprint_sigma: f64,
 }
 
 impl MonteCarlo {
@@ -355,7 +361,24 @@ impl MonteCarlo {
             dispersions,
             nominal,
             reference,
+            footprint_sigma: FOOTPRINT_SIGMA,
         }
+    }
+
+    /// The same Monte Carlo with its summary's footprint the ellipse that holds the fraction
+    /// `p` of a 2-D Gaussian cloud (k = √(−2 ln(1 − p))); `p` in (0, 1), else an error naming
+    /// the range.
+    pub fn with_footprint_probability(mut self, p: f64) -> Result<Self, String> {
+        let range = crate::params::Range {
+            lo: 0.0,
+            lo_open: true,
+            hi: 1.0 - 1e-12,
+        };
+        if !range.contains(p) {
+            return Err(format!("{p} is out of range: allowed (0, 1)"));
+        }
+        self.footprint_sigma = ellipse_sigma_for(p);
+        Ok(self)
     }
 
     /// Run `index`: its draw, its flight, its outcomes.
@@ -418,6 +441,15 @@ impl MonteCarlo {
                 None => reasons.push((o.stop_reason, 1)),
             }
         }
+        // Flown runs left out of the footprint, by stop reason.
+        let mut excluded = serde_json::Map::new();
+        for o in flown(results).filter(|o| !in_footprint(o)) {
+            let n = excluded
+                .get(o.stop_reason)
+                .and_then(serde_json::Value::as_u64)
+                .unwrap_or(0);
+            excluded.insert(o.stop_reason.to_string(), (n + 1).into());
+        }
         // Refused runs, counted by the key whose dispersed value left its range.
         let mut refused = serde_json::Map::new();
         for e in results.iter().filter_map(|r| r.outcome.as_ref().err()) {
@@ -445,7 +477,8 @@ impl MonteCarlo {
             }).collect::<Vec<_>>(),
             "statistics": stats,
             "dispersed_inputs": inputs,
-            "footprint": self.footprint(results, FOOTPRINT_SIGMA),
+            "footprint": self.footprint(results, self.footprint_sigma),
+            "footprint_excluded": excluded,
             "stop_reasons": reasons.iter().map(|(k, n)| (k.to_string(), serde_json::Value::from(*n))).collect::<serde_json::Map<_, _>>(),
             "flown": flown(results).count(),
             "refused": refused,
@@ -453,7 +486,9 @@ impl MonteCarlo {
         })
     }
 
-    /// The `sigma`-σ ellipse of the runs' end points.
+    /// The `sigma`-σ ellipse of the end points of the runs that landed or reached the stop
+    /// condition (a skip-out, a time or step limit, a failed integration ends nowhere a
+    /// footprint means; they are counted apart, `footprint_excluded`).
     pub fn footprint(&self, results: &[RunResult], sigma: f64) -> Option<Footprint> {
         let (lat, lon) = (
             OUTCOMES.iter().position(|n| *n == "final_latitude_deg"),
@@ -461,6 +496,7 @@ impl MonteCarlo {
         );
         let (lat, lon) = (lat?, lon?);
         let pts: Vec<(f64, f64)> = flown(results)
+            .filter(|o| in_footprint(o))
             .map(|o| (o.values[lat], o.values[lon]))
             .collect();
         footprint(
@@ -504,5 +540,19 @@ impl MonteCarlo {
     }
 }
 
-/// The footprint's size in standard deviations (the 3σ ellipse of landing analyses).
+/// The footprint's size in standard deviations: the 3σ ellipse of landing analyses, which in
+/// the plane holds 98.9 % of a Gaussian cloud ([`ellipse_probability`]).
 pub const FOOTPRINT_SIGMA: f64 = 3.0;
+
+/// The stops that end nowhere a footprint means: their runs are left out of it.
+pub const FOOTPRINT_EXCLUDED_STOPS: [&str; 4] = [
+    "skip-out",
+    "time-limit",
+    "step-limit",
+    "integration-failure",
+];
+
+/// Whether a run's end point belongs in the footprint (it landed or reached the stop).
+pub fn in_footprint(o: &Outcome) -> bool {
+    !FOOTPRINT_EXCLUDED_STOPS.contains(&o.stop_reason)
+}

@@ -74,8 +74,25 @@ pub struct Footprint {
     pub semi_minor_km: f64,
     /// Direction of the major axis, clockwise from North (deg, in [0, 180)).
     pub orientation_deg: f64,
-    /// k, the number of standard deviations.
+    /// k, the number of standard deviations (a Mahalanobis distance in the plane).
     pub sigma: f64,
+    /// The fraction of a 2-D Gaussian cloud inside the ellipse, 1 − e^(−k²/2): 98.9 % at
+    /// k = 3, not the 99.7 % of a 1-D 3σ interval.
+    pub probability: f64,
+    /// How many end points it was built from.
+    pub runs: usize,
+}
+
+/// The fraction of a 2-D Gaussian inside its k-σ (Mahalanobis k) ellipse: 1 − e^(−k²/2)
+/// (the squared Mahalanobis distance of a 2-D Gaussian is χ² with two degrees of freedom).
+pub fn ellipse_probability(k: f64) -> f64 {
+    1.0 - (-0.5 * k * k).dexp()
+}
+
+/// The k of the ellipse holding the fraction `p` (0 < p < 1) of a 2-D Gaussian:
+/// k = √(−2 ln(1 − p)); 0.9973 (a 1-D 3σ interval's) gives 3.44, 0.997 gives 3.41.
+pub fn ellipse_sigma_for(p: f64) -> f64 {
+    (-2.0 * (1.0 - p).dln()).sqrt()
 }
 
 /// The points' (east, north) offsets (km) from (lat0, lon0) in the local tangent plane of a
@@ -155,6 +172,8 @@ pub fn footprint(points_deg: &[(f64, f64)], radius_km: f64, sigma: f64) -> Optio
         semi_minor_km: sigma * l2.sqrt(),
         orientation_deg: azimuth,
         sigma,
+        probability: ellipse_probability(sigma),
+        runs: points_deg.len(),
     })
 }
 
