@@ -13,9 +13,9 @@ fn main() -> Result<(), String> {
             if let Some(e) = refused.first() {
                 return Err(format!("{}/{}: {e}", l.id, t.id));
             }
-            let v = match edla::app::api::get(&st, &t.output)? {
-                edla::app::api::Value::Number(x) => x,
-                edla::app::api::Value::Text(s) => return Err(format!("{}: {s}", t.output)),
+            let v = match edla::app::page_api::get(&st, &t.output)? {
+                edla::app::page_api::Value::Number(x) => x,
+                edla::app::page_api::Value::Text(s) => return Err(format!("{}: {s}", t.output)),
             };
             out.insert(format!("{}/{}", l.id, t.id), v.into());
         }

@@ -22,6 +22,9 @@ pub mod cli;
 pub mod i18n;
 #[cfg(feature = "render")]
 pub mod render;
+// Test support (the properties the fuzzers and property tests check), public only so that the
+// integration tests and `fuzz/` can reach it: not an API.
+#[doc(hidden)]
 pub mod robustness;
 /// The simulation core, its own crate (`core/`, `edla-core`): re-exported so that the renderer,
 /// the app and the command line name it `sim`.

@@ -2,10 +2,11 @@
 //! the continuous output, and summarises the peaks.
 
 use super::breakpoints::{kink_step_cap_s, schedule_step_cap_s};
+use super::dense_output::{flat_peak, locate_peaks};
 use super::descent::{Configuration, EngineStatus};
 use super::dynamics::{Formulation, Observation};
 use super::integrate::{Integrator, Method, Step};
-use super::output::{flat_peak, locate_peaks};
+use super::propagation_rhs::KeepingStepEnd;
 use super::record::Record;
 use super::roots::find_root;
 use super::sampling::sample_of;
@@ -13,7 +14,6 @@ use super::sequence::{
     Action, EventSpec, SINGULARITY_COS, apply, due_now, fixed_specs, sequence_specs,
 };
 use super::state::{SphericalState, StateVector};
-use super::step_end::KeepingStepEnd;
 use super::trajectory::{Event, EventKind, Sample, StopReason, Summary, Trajectory};
 use super::world::World;
 use crate::math::DetMath;

@@ -14,10 +14,10 @@
 //!
 //! [`Step::joined`]: super::integrate::Step::joined
 
+use super::dense_output::{PeakOf, step_radiative_load};
 use super::descent::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::integrate::Step;
-use super::output::{PeakOf, step_radiative_load};
 use super::sampling::sample_of;
 use super::state::SphericalState;
 use super::trajectory::{Sample, Segment};

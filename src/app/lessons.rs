@@ -7,7 +7,7 @@
 
 use serde::Deserialize;
 
-use super::api;
+use super::page_api as api;
 use super::state::AppState;
 use super::url::state_from_query;
 

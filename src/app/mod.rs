@@ -5,16 +5,16 @@
 
 pub mod about;
 pub mod analysis;
-pub mod api;
 pub mod ascent_panel;
 pub mod descent_panel;
 pub mod equations;
+pub mod page_api;
 pub use crate::i18n;
+pub mod headless_platform;
 pub mod import;
 pub mod inputs;
 pub mod lessons;
 pub mod montecarlo;
-pub mod no_files;
 pub mod state;
 mod timeline;
 mod top_bar;
@@ -25,7 +25,7 @@ pub mod views;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 
-pub use no_files::NoFiles;
+pub use headless_platform::NoFiles;
 pub use state::AppState;
 pub use ui::{Platform, UiState, app_ui};
 

@@ -2,8 +2,8 @@
 //! is what the same state built from its URL flies, the closed form's value is the theory
 //! panel's, and bad names and values get one-line errors that leave the state as it was.
 
-use edla::app::api::{self, OUTPUTS, Value};
 use edla::app::lessons::Setting;
+use edla::app::page_api::{self as api, OUTPUTS, Value};
 use edla::app::url::state_from_query;
 
 fn number(v: Result<Value, String>) -> f64 {

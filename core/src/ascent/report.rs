@@ -14,10 +14,10 @@
 //! normal to the airspeed but not to v_i: its part along v_i is the held-path term.
 
 use super::AscentVehicle;
+use crate::dense_output::GAUSS3;
 use crate::dynamics::Observation;
 use crate::math::DetMath;
 use crate::orbit::OrbitElements;
-use crate::output::GAUSS3;
 use crate::trajectory::{EventKind, Sample, Trajectory};
 use crate::units::rad_to_deg;
 

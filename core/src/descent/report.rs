@@ -2,8 +2,8 @@
 //! with its propellant and Δv, the gate of a guided descent.
 
 use super::EngineStatus;
+use crate::dense_output::GAUSS3;
 use crate::math::DetMath;
-use crate::output::GAUSS3;
 use crate::trajectory::{EventKind, Sample, Trajectory};
 use crate::units::G0_M_S2;
 

@@ -11,7 +11,7 @@ mod dispersions;
 mod file;
 mod presets;
 mod validate;
-mod vehicle_air;
+mod vehicle_and_atmosphere;
 
 pub use checks::{
     DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES, RTOL_RANGE, check_scenario_size,

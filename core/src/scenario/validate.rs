@@ -1,5 +1,5 @@
 //! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
-//! integrator (the atmosphere and vehicle blocks are in `vehicle_air.rs`).
+//! integrator (the atmosphere and vehicle blocks are in `vehicle_and_atmosphere.rs`).
 
 use super::checks::{DEFAULT_RTOL, choice, limits, ranged, required};
 use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};

@@ -200,7 +200,7 @@ fn announce_run(app: &mut WebApp) {
         return;
     }
     app.runs_announced = app.inner.state.runs;
-    let detail = edla::app::api::outputs_json(&app.inner.state);
+    let detail = edla::app::page_api::outputs_json(&app.inner.state);
     // Sent once the frame (or the `set`) that made the run has returned, so that a listener
     // calling `edla.get` or `edla.set` finds the app free.
     wasm_bindgen_futures::spawn_local(async move {
@@ -364,11 +364,13 @@ fn running_app<T>(f: impl FnOnce(&mut WebApp) -> Result<T, JsValue>) -> Result<T
 /// shown; throws naming the key when there is none.
 #[wasm_bindgen]
 pub fn api_get(key: &str) -> Result<JsValue, JsValue> {
-    running_app(|app| match edla::app::api::get(&app.inner.state, key) {
-        Ok(edla::app::api::Value::Number(x)) => Ok(JsValue::from_f64(x)),
-        Ok(edla::app::api::Value::Text(t)) => Ok(JsValue::from_str(&t)),
-        Err(e) => Err(js_sys::Error::new(&e).into()),
-    })
+    running_app(
+        |app| match edla::app::page_api::get(&app.inner.state, key) {
+            Ok(edla::app::page_api::Value::Number(x)) => Ok(JsValue::from_f64(x)),
+            Ok(edla::app::page_api::Value::Text(t)) => Ok(JsValue::from_str(&t)),
+            Err(e) => Err(js_sys::Error::new(&e).into()),
+        },
+    )
 }
 
 /// `edla.set(key, value)`: sets an input (a number, in its unit) or `model`/`planet` (a word)
@@ -377,8 +379,8 @@ pub fn api_get(key: &str) -> Result<JsValue, JsValue> {
 #[wasm_bindgen]
 pub fn api_set(key: &str, value: JsValue) -> Result<(), JsValue> {
     let value = match (value.as_string(), value.as_f64()) {
-        (Some(t), _) => edla::app::api::Value::Text(t),
-        (None, Some(x)) => edla::app::api::Value::Number(x),
+        (Some(t), _) => edla::app::page_api::Value::Text(t),
+        (None, Some(x)) => edla::app::page_api::Value::Number(x),
         (None, None) => {
             return Err(js_sys::Error::new(&format!(
                 "{key}: the value must be a number or a word"
@@ -387,7 +389,7 @@ pub fn api_set(key: &str, value: JsValue) -> Result<(), JsValue> {
         }
     };
     running_app(|app| {
-        edla::app::api::set_value(&mut app.inner.state, key, &value)
+        edla::app::page_api::set_value(&mut app.inner.state, key, &value)
             .map_err(|e| JsValue::from(js_sys::Error::new(&e)))?;
         app.last_update_ms = app.inner.state.last_update_ms;
         announce_run(app);
@@ -400,13 +402,13 @@ pub fn api_set(key: &str, value: JsValue) -> Result<(), JsValue> {
 /// `edla.keys()`: the inputs (with units and ranges), outputs and words the API knows (JSON).
 #[wasm_bindgen]
 pub fn api_keys() -> String {
-    edla::app::api::keys_json()
+    edla::app::page_api::keys_json()
 }
 
 /// `edla.outputs()`: every input and output of the run now shown (JSON; `null` where none).
 #[wasm_bindgen]
 pub fn api_outputs() -> Result<String, JsValue> {
-    running_app(|app| Ok(edla::app::api::outputs_json(&app.inner.state)))
+    running_app(|app| Ok(edla::app::page_api::outputs_json(&app.inner.state)))
 }
 
 /// Sets an input as if its slider moved (key as in the URL, e.g. `flight_path_deg`); the app
