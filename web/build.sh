@@ -22,7 +22,9 @@ WB_VER="$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); pr
 [ -n "$WB_VER" ] || { echo "build.sh: wasm-bindgen not found in Cargo.lock" >&2; exit 1; }
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WB_VER" ]; then
   echo "== installing wasm-bindgen-cli $WB_VER (a few minutes)"
-  cargo install wasm-bindgen-cli --version "$WB_VER"
+  # A debug build: it compiles in ~2.5 min where the release build takes ~3.2 (on CI's 2
+  # cores), and binds our 13 MB wasm in 5.6 s instead of 1.1, to the same bytes.
+  cargo install wasm-bindgen-cli --version "$WB_VER" --debug
 fi
 
 echo "== cargo build -p edla-web --profile $PROFILE --target $TARGET"

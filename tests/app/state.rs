@@ -65,7 +65,7 @@ fn glide_overlay_plots_and_theory_in_the_address() {
         assert!(q.contains(part), "{q}");
     }
     // The theory is on by default and overlays the closed form (a dotted curve more).
-    let on = state_from_query("preset=soyuz-ballistic&models=0");
+    let on = state_from_query("preset=fire-ii&models=0");
     assert!(on.theory);
     assert_eq!(on.figure.plots[1].curves.len(), 2);
     let bad = state_from_query("preset=soyuz&plots=deceleration,nope");

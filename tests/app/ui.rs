@@ -284,7 +284,7 @@ fn every_text_the_app_shows_has_glyphs() {
 /// form and the comparison table.
 #[test]
 fn theory_toggle_plots_menu_and_comparison() {
-    let mut h = harness("soyuz-ballistic", [1400.0, 900.0]);
+    let mut h = harness("fire-ii", [1400.0, 900.0]);
     assert!(h.state().st.theory, "the closed form is on by default");
     let with = h.state().st.figure.plots[1].curves.len();
     h.get_by_label("theory").click();

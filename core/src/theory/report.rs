@@ -25,6 +25,13 @@ const HYPERSONIC_MACH_FOR_BETA: f64 = 20.0;
 /// entry (−15.5°, L/D 0.24) flies 11.9° and never settles.
 pub const GLIDE_MAX_MEDIAN_FLIGHT_PATH_DEG: f64 = 5.0;
 
+/// Allen–Eggers' domain: sin |γ| at the peak deceleration within this factor of its entry value.
+/// The closed form holds γ constant and its peak deceleration is ∝ sin |γ|, so a path that turns
+/// by more is off by as much. The ballistic presets keep 0.57–1.0 (Pathfinder's is the most
+/// flattened); Soyuz's ballistic mode, entering at −1.35°, is turned down to −5.9° by gravity
+/// (4.4×: the closed form was −57 % on its peak g).
+pub const ALLEN_EGGERS_MAX_SIN_GAMMA_RATIO: f64 = 2.0;
+
 /// Mach number that ends the hypersonic phase, where the glide's deceleration is compared.
 const HYPERSONIC_END_MACH: f64 = 5.0;
 
@@ -259,6 +266,31 @@ impl TheoryReport {
             notes.push(radiative_note(traj, gas));
         }
         if v.lift_to_drag == 0.0 {
+            // Allen–Eggers' domain: a flight-path angle that stays near its entry value, as
+            // the closed form holds it (no gravity to turn the path).
+            if let Some(at_peak) = traj.sample_at(s.peak_deceleration.t_s) {
+                let ratio = at_peak.flight_path_rad.dsin() / start.flight_path_rad.dsin();
+                if !(1.0 / ALLEN_EGGERS_MAX_SIN_GAMMA_RATIO..=ALLEN_EGGERS_MAX_SIN_GAMMA_RATIO)
+                    .contains(&ratio)
+                {
+                    return none(
+                        Note::new(
+                            "ballistic_path_turns",
+                            vec![
+                                (
+                                    "g0",
+                                    format!("{:.2}", start.flight_path_rad.to_degrees().abs()),
+                                ),
+                                (
+                                    "g1",
+                                    format!("{:.2}", at_peak.flight_path_rad.to_degrees().abs()),
+                                ),
+                            ],
+                        ),
+                        notes,
+                    );
+                }
+            }
             let e = BallisticEntry {
                 entry_speed_m_s: 0.0,
                 flight_path_rad: start.flight_path_rad,

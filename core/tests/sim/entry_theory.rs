@@ -599,3 +599,35 @@ fn a_closed_form_outside_its_domain_is_not_offered() {
     let at = apollo_run.sample_at(m5.t_s).unwrap();
     assert!((d.numerical - at.deceleration_g).abs() < 1e-12);
 }
+
+/// Allen–Eggers' domain: Soyuz's ballistic mode enters at −1.35° and gravity turns it down to
+/// −5.9° at its peak deceleration (4.4×), so the constant-γ closed form is not offered (it was
+/// −57 % on peak g); FIRE II's path keeps its angle (0.89×) and keeps its closed form.
+#[test]
+fn a_ballistic_path_turned_by_gravity_gets_no_allen_eggers() {
+    let soyuz = TheoryReport::of(
+        &edla_core::preset("soyuz-ballistic")
+            .unwrap()
+            .scenario()
+            .run(),
+    );
+    assert_eq!(soyuz.regime, "none");
+    assert_eq!(
+        soyuz.notes[0].key, "ballistic_path_turns",
+        "{:?}",
+        soyuz.notes
+    );
+    let fire = TheoryReport::of(&edla_core::preset("fire-ii").unwrap().scenario().run());
+    assert_eq!(fire.regime, "ballistic");
+    for id in [
+        "stardust",
+        "hayabusa",
+        "pathfinder",
+        "galileo",
+        "huygens",
+        "ballistic-flat",
+    ] {
+        let r = TheoryReport::of(&edla_core::preset(id).unwrap().scenario().run());
+        assert_eq!(r.regime, "ballistic", "{id}: {:?}", r.notes);
+    }
+}
