@@ -23,20 +23,25 @@ fn at_time(time_s: f64) -> StopConditions {
     }
 }
 
-#[test]
-fn burn_in_free_space_gives_the_rocket_equation_delta_v() {
-    let (thrust_n, isp_s, m0, propellant) = (20_000.0, 310.0, 1000.0, 700.0);
-    let sc = Scenario::from_toml(
+/// A vacuum flight over a flat planet with gravity `gravity` from `altitude_km` at `speed_km_s`
+/// and `flight_path_deg`, its mass `m0` (kg) carrying `propellant` (kg) for a descent engine of
+/// `thrust_n` (N) and `isp_s` (s) burning at constant thrust against V from the start.
+fn engine_burn(
+    gravity: &str,
+    (altitude_km, speed_km_s, flight_path_deg): (f64, f64, f64),
+    (thrust_n, isp_s, m0, propellant): (f64, f64, f64, f64),
+) -> Scenario {
+    Scenario::from_toml(
         &format!(
             r#"
 model = "flat"
-gravity = "none"
+gravity = "{gravity}"
 [atmosphere]
 kind = "none"
 [start]
-altitude_km = 500.0
-speed_km_s = 5.0
-flight_path_deg = 10.0
+altitude_km = {altitude_km}
+speed_km_s = {speed_km_s}
+flight_path_deg = {flight_path_deg}
 [vehicle]
 mass_kg = {m0}
 reference_area_m2 = 1.0
@@ -51,7 +56,17 @@ guidance = "constant-thrust"
         ),
         None,
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn burn_in_free_space_gives_the_rocket_equation_delta_v() {
+    let (thrust_n, isp_s, m0, propellant) = (20_000.0, 310.0, 1000.0, 700.0);
+    let sc = engine_burn(
+        "none",
+        (500.0, 5.0, 10.0),
+        (thrust_n, isp_s, m0, propellant),
+    );
     let flow = thrust_n / (isp_s * G0_M_S2);
     let t_burn = propellant / flow;
     let method = Method::DormandPrince {
@@ -103,32 +118,11 @@ guidance = "constant-thrust"
 fn vertical_burn_under_constant_gravity_matches_the_closed_form() {
     use edla_core::theory::rocket::{exhaust_speed_m_s, vertical_burnout};
     let (thrust_n, isp_s, m0, propellant) = (30_000.0, 300.0, 1000.0, 500.0);
-    let sc = Scenario::from_toml(
-        &format!(
-            r#"
-model = "flat"
-gravity = "constant"
-[atmosphere]
-kind = "none"
-[start]
-altitude_km = 300.0
-speed_km_s = 3.0
-flight_path_deg = -90.0
-[vehicle]
-mass_kg = {m0}
-reference_area_m2 = 1.0
-drag_coefficient = 1.0
-[descent_engine]
-thrust_kn = {}
-isp_s = {isp_s}
-propellant_kg = {propellant}
-guidance = "constant-thrust"
-"#,
-            thrust_n / 1e3
-        ),
-        None,
-    )
-    .unwrap();
+    let sc = engine_burn(
+        "constant",
+        (300.0, 3.0, -90.0),
+        (thrust_n, isp_s, m0, propellant),
+    );
     let c = exhaust_speed_m_s(isp_s);
     let t_burn = propellant / (thrust_n / c);
     let method = Method::DormandPrince {
