@@ -248,19 +248,10 @@ impl Scenario {
         st.lat_rad += deg_to_rad(d.of(Parameter::Latitude));
         st.lon_rad += deg_to_rad(d.of(Parameter::Longitude));
         if given(Parameter::Speed) {
-            // A launch vehicle may start from rest; an entry needs a speed for its 1/V terms.
-            let lo = if s.world.ascent.is_some() {
-                P::START_SPEED.range.lo
-            } else {
-                P::MIN_ENTRY_SPEED_KM_S
-            };
             P::check_range(
                 P::START_SPEED.key,
                 crate::units::m_to_km(st.speed_m_s),
-                P::Range {
-                    lo,
-                    ..P::START_SPEED.range
-                },
+                P::start_speed_range(s.world.ascent.is_some()),
                 P::START_SPEED.unit,
             )?;
         }

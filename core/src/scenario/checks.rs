@@ -108,6 +108,3 @@ pub const RTOL_RANGE: [f64; 2] = [
 /// Default heat-shield emissivity ε: 0.85, typical of ablators and of the Shuttle's tile
 /// coating (ε ≈ 0.85–0.9).
 pub const DEFAULT_EMISSIVITY: f64 = 0.85;
-
-/// Largest speed, altitude and other limits accepted in scenario files.
-pub(super) use crate::params::limits;

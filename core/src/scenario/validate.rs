@@ -1,7 +1,7 @@
 //! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
 //! integrator (the atmosphere and vehicle blocks are in `vehicle_and_atmosphere.rs`).
 
-use super::checks::{DEFAULT_RTOL, choice, limits, ranged, required};
+use super::checks::{DEFAULT_RTOL, choice, ranged, required};
 use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};
 use crate::gravity::GravityModel;
 use crate::integrate::Method;
@@ -57,23 +57,15 @@ impl ScenarioFile {
             st.altitude_km,
             "start altitude in km",
         )?)?;
-        // A launch vehicle may start from rest; anything else needs a speed for its 1/V terms.
-        let min_speed_km_s = if self.stages.is_some() {
-            P::START_SPEED.range.lo
-        } else {
-            P::MIN_ENTRY_SPEED_KM_S
-        };
-        let speed_km_s = ranged(
-            "start.speed_km_s",
+        let speed_km_s = P::check_range(
+            P::START_SPEED.key,
             required(
                 "start.speed_km_s",
                 st.speed_km_s,
                 "planet-relative speed in km/s",
             )?,
-            min_speed_km_s,
-            false,
-            limits::SPEED_KM_S,
-            "km/s",
+            P::start_speed_range(self.stages.is_some()),
+            P::START_SPEED.unit,
         )?;
         let gamma_deg = P::START_FLIGHT_PATH.check(required(
             "start.flight_path_deg",

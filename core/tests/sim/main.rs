@@ -18,4 +18,5 @@ mod precision;
 mod presets_published;
 mod rocket_equation;
 mod staging;
+mod theory_domains;
 mod us76;
