@@ -185,19 +185,11 @@ fn summary_lines(run: &McRun) -> McSummary {
             .footprint(&run.results, crate::sim::dispersion::FOOTPRINT_SIGMA)
             .map(|f| (f.semi_major_km, f.semi_minor_km)),
         refused: run.results.iter().filter(|r| r.flown().is_none()).count(),
-        refused_keys: refused_keys(&run.results),
+        refused_keys: crate::sim::dispersion::refused_by_key(&run.results)
+            .into_iter()
+            .map(|(k, _)| k)
+            .collect(),
     }
-}
-
-/// The keys whose dispersed values refused runs, each once, in the order first met.
-fn refused_keys(results: &[crate::sim::dispersion::RunResult]) -> Vec<String> {
-    let mut keys: Vec<String> = Vec::new();
-    for e in results.iter().filter_map(|r| r.outcome.as_ref().err()) {
-        if !keys.contains(&e.key) {
-            keys.push(e.key.clone());
-        }
-    }
-    keys
 }
 
 /// The results' lines, in `l`.

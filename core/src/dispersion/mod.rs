@@ -11,7 +11,7 @@
 mod outcome;
 mod statistics;
 
-pub use outcome::{OUTCOMES, Outcome, RunResult, flown};
+pub use outcome::{OUTCOMES, Outcome, RunResult, count_by, flown, refused_by_key};
 pub use statistics::{
     Footprint, Statistics, ellipse_probability, ellipse_sigma_for, footprint, statistics,
     tangent_plane_km,
@@ -425,31 +425,18 @@ impl MonteCarlo {
                 );
             }
         }
-        let mut reasons: Vec<(&str, usize)> = Vec::new();
-        for o in flown(results) {
-            match reasons.iter_mut().find(|(k, _)| *k == o.stop_reason) {
-                Some((_, n)) => *n += 1,
-                None => reasons.push((o.stop_reason, 1)),
-            }
-        }
+        let as_map = |counts: Vec<(String, usize)>| -> serde_json::Map<String, serde_json::Value> {
+            counts.into_iter().map(|(k, n)| (k, n.into())).collect()
+        };
+        let reasons = as_map(count_by(flown(results).map(|o| o.stop_reason)));
         // Flown runs left out of the footprint, by stop reason.
-        let mut excluded = serde_json::Map::new();
-        for o in flown(results).filter(|o| !in_footprint(o)) {
-            let n = excluded
-                .get(o.stop_reason)
-                .and_then(serde_json::Value::as_u64)
-                .unwrap_or(0);
-            excluded.insert(o.stop_reason.to_string(), (n + 1).into());
-        }
+        let excluded = as_map(count_by(
+            flown(results)
+                .filter(|o| !in_footprint(o))
+                .map(|o| o.stop_reason),
+        ));
         // Refused runs, counted by the key whose dispersed value left its range.
-        let mut refused = serde_json::Map::new();
-        for e in results.iter().filter_map(|r| r.outcome.as_ref().err()) {
-            let n = refused
-                .get(&e.key)
-                .and_then(serde_json::Value::as_u64)
-                .unwrap_or(0);
-            refused.insert(e.key.clone(), (n + 1).into());
-        }
+        let refused = as_map(refused_by_key(results));
         let nominal: serde_json::Map<String, serde_json::Value> = OUTCOMES
             .iter()
             .zip(self.nominal.values)
@@ -470,7 +457,7 @@ impl MonteCarlo {
             "dispersed_inputs": inputs,
             "footprint": self.footprint(results, self.footprint_sigma),
             "footprint_excluded": excluded,
-            "stop_reasons": reasons.iter().map(|(k, n)| (k.to_string(), serde_json::Value::from(*n))).collect::<serde_json::Map<_, _>>(),
+            "stop_reasons": reasons,
             "flown": flown(results).count(),
             "refused": refused,
             "nominal": nominal,

@@ -49,6 +49,29 @@ impl RunResult {
     }
 }
 
+/// How many times each value of `items` comes, in the order each first comes.
+pub fn count_by<K: ToString + PartialEq>(items: impl Iterator<Item = K>) -> Vec<(String, usize)> {
+    let mut out: Vec<(K, usize)> = Vec::new();
+    for k in items {
+        match out.iter_mut().find(|(q, _)| *q == k) {
+            Some((_, n)) => *n += 1,
+            None => out.push((k, 1)),
+        }
+    }
+    out.into_iter().map(|(k, n)| (k.to_string(), n)).collect()
+}
+
+/// The refused runs of `results` counted by the key whose dispersed value left its range, in
+/// the order each key first refuses a run.
+pub fn refused_by_key(results: &[RunResult]) -> Vec<(String, usize)> {
+    count_by(
+        results
+            .iter()
+            .filter_map(|r| r.outcome.as_ref().err())
+            .map(|e| e.key.as_str()),
+    )
+}
+
 /// The outcomes of the runs of `results` that flew, in order.
 pub fn flown(results: &[RunResult]) -> impl Iterator<Item = &Outcome> {
     results.iter().filter_map(RunResult::flown)
