@@ -79,16 +79,11 @@ fn globe(ui: &mut egui::Ui, st: &mut AppState, rect: Rect) {
         let k = 2.0 * (cam.eye().length() - 1.0).max(1e-3) * (0.5 * cam.fov_y_rad).tan() / size.y;
         cam.orbit_about_centre(d.x * k, d.y * k);
     }
-    if r.hovered() {
-        let (scroll, pinch) = ui
-            .ctx()
-            .input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-        if scroll != 0.0 || pinch != 1.0 {
-            let pointer = r.hover_pos().map(|p| glam::Vec2::new(p.x, p.y));
-            let cam = st.camera_mut();
-            let under = pointer.and_then(|p| cam.pick_surface(p, origin, size));
-            cam.zoom_towards(under, (-scroll * 0.002).exp() / pinch.max(1e-3));
-        }
+    if let Some((scroll, pinch, pointer)) = globe_zoom(ui, &r, rect) {
+        let pointer = pointer.map(|p| glam::Vec2::new(p.x, p.y));
+        let cam = st.camera_mut();
+        let under = pointer.and_then(|p| cam.pick_surface(p, origin, size));
+        cam.zoom_towards(under, (-scroll * 0.002).exp() / pinch.max(1e-3));
     }
     let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
     st.figure.globe_ui(&mut child, rect);
@@ -119,6 +114,35 @@ fn globe_drag(ui: &egui::Ui, r: &egui::Response, rect: Rect) -> Option<egui::Vec
     let began_here = origin.is_some_and(|o| rect.contains(o))
         && ui.ctx().layer_id_at(origin?) == Some(r.layer_id);
     (down && began_here && !other && !pinch && delta != egui::Vec2::ZERO).then_some(delta)
+}
+
+/// How the pointer zooms the globe this frame: (scroll in points, zoom factor, the point to
+/// zoom towards). Two fingers zoom by their pinch wherever the gesture began on the globe,
+/// hovered or not: a touch lifted and put down again between two frames reaches egui with no
+/// hover (the pointer is gone after a touch ends), which let a pinch go unseen (seen in
+/// Chromium's touch emulation on a loaded machine). The mouse's scroll and ctrl-scroll zoom
+/// need the globe hovered. `None` when nothing zooms.
+fn globe_zoom(
+    ui: &egui::Ui,
+    r: &egui::Response,
+    rect: Rect,
+) -> Option<(f32, f32, Option<egui::Pos2>)> {
+    if let Some(touch) = ui.ctx().input(|i| i.multi_touch()) {
+        let here = rect.contains(touch.start_pos)
+            && ui.ctx().layer_id_at(touch.start_pos) == Some(r.layer_id);
+        return (here && touch.zoom_delta != 1.0).then_some((
+            0.0,
+            touch.zoom_delta,
+            Some(touch.center_pos),
+        ));
+    }
+    if !r.hovered() {
+        return None;
+    }
+    let (scroll, zoom) = ui
+        .ctx()
+        .input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+    (scroll != 0.0 || zoom != 1.0).then_some((scroll, zoom, r.hover_pos()))
 }
 
 /// The camera presets, the colouring of the trajectory and its altitude exaggeration, top
