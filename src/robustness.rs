@@ -11,9 +11,10 @@ use crate::words::StopReasonWords;
 
 /// The keys of the summary JSON that may be null: each is an `Option` in the core, a section
 /// or a moment that a run may not have (no skip or no apogee in it, no descent system, a
-/// canopy never deployed or never jettisoned, an engine never lit, no touchdown, no orbit).
+/// canopy never deployed or never jettisoned, an engine never lit, no touchdown, no orbit, no
+/// target, a target without a speed, an open-loop flight without a reference bank).
 /// A NaN would be written as null anywhere else.
-pub const JSON_MAY_BE_NULL: [&str; 17] = [
+pub const JSON_MAY_BE_NULL: [&str; 20] = [
     "descent",
     "descent.engine",
     "descent.engine.cutoff_time_s",
@@ -26,6 +27,9 @@ pub const JSON_MAY_BE_NULL: [&str; 17] = [
     "descent.parachutes[].released_time_s",
     "events[].name",
     "final_osculating_orbit",
+    "guidance",
+    "guidance.reference_bank_deg",
+    "guidance.target.speed_km_s",
     "orbit",
     "skip",
     "skip.apogee_altitude_m",

@@ -7,6 +7,7 @@
 //! evaluation.
 
 use super::ascent::LowerGuidance;
+use super::descent::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::integrate::Integrator;
 use super::vehicle::Bank;
@@ -61,9 +62,15 @@ pub(crate) fn kink_step_cap_s(
     }
 }
 
-/// The longest step (s) from `t_s` that does not cross a corner of a schedule in time;
+/// The longest step (s) from `t_s` that does not cross a corner of a schedule in time (a bank
+/// or pitch table, the closed loop's bank slew in configuration `cfg`);
 /// infinite when the integrator's proposed step reaches none.
-pub(crate) fn schedule_step_cap_s(world: &World, t_s: f64, ig: &Integrator) -> f64 {
+pub(crate) fn schedule_step_cap_s(
+    world: &World,
+    cfg: &Configuration,
+    t_s: f64,
+    ig: &Integrator,
+) -> f64 {
     let Some(h) = ig.proposed_step_s() else {
         return f64::INFINITY;
     };
@@ -75,6 +82,9 @@ pub(crate) fn schedule_step_cap_s(world: &World, t_s: f64, ig: &Integrator) -> f
     let mut next = f64::INFINITY;
     if let Bank::ByTime(s) = &world.vehicle.bank {
         next = next.min(next_after(&mut s.x.iter().copied()));
+    }
+    if let Bank::Guided { .. } = &world.vehicle.bank {
+        next = next.min(next_after(&mut cfg.guidance.slew.corners_s().into_iter()));
     }
     if let Some(LowerGuidance::PitchTable { points, .. }) =
         world.ascent.as_ref().map(|a| &a.guidance.lower)

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use super::nondimensional::Nondimensional;
 use super::trajectory::{TermMagnitudes, Trajectory};
-use super::units::{j_m2_to_j_cm2, rad_to_deg, w_m2_to_w_cm2};
+use super::units::{j_m2_to_j_cm2, m_to_km, rad_to_deg, w_m2_to_w_cm2};
 
 impl Trajectory {
     /// Writes the samples as CSV, one row per sample, units in the column names.
@@ -14,8 +14,10 @@ impl Trajectory {
              downrange_km,mach,density_kg_m3,dynamic_pressure_pa,deceleration_g,heat_flux_w_cm2,\
              heat_load_j_cm2,mass_kg,radiative_heat_flux_w_cm2,total_heat_flux_w_cm2,\
              total_heat_load_j_cm2,wall_temperature_k,heat_flux_dkr_w_cm2,vertical_speed_m_s,\
-             thrust_n,throttle,propellant_kg,drag_area_m2,pitch_deg,inertial_speed_m_s",
+             thrust_n,throttle,propellant_kg,drag_area_m2,pitch_deg,inertial_speed_m_s,bank_deg,\
+             bank_command_deg",
         );
+        let target = self.world.target;
         for (name, _) in TermMagnitudes::default().named() {
             out.push(',');
             out.push_str(name);
@@ -24,11 +26,14 @@ impl Trajectory {
             out.push(',');
             out.push_str(name);
         }
+        if target.is_some() {
+            out.push_str(",range_to_go_km,crossrange_km");
+        }
         out.push('\n');
         for s in &self.samples {
             let _ = write!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{:e},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{:e},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 s.t_s,
                 s.alt_m / 1000.0,
                 s.speed_m_s / 1000.0,
@@ -56,12 +61,24 @@ impl Trajectory {
                 s.drag_area_m2,
                 rad_to_deg(s.pitch_rad),
                 s.inertial_speed_m_s,
+                rad_to_deg(s.bank_rad),
+                rad_to_deg(s.bank_command_rad),
             );
             for (_, v) in s.terms.named() {
                 let _ = write!(out, ",{v:e}");
             }
             for v in self.nondimensional(s).values() {
                 let _ = write!(out, ",{v:e}");
+            }
+            if let Some(t) = &target {
+                let b = t.bearing(s.lat_rad, s.lon_rad, s.heading_rad);
+                let r = self.world.planet.radius_m;
+                let _ = write!(
+                    out,
+                    ",{},{}",
+                    m_to_km(b.range_rad * r),
+                    m_to_km(b.crossrange_rad * r)
+                );
             }
             out.push('\n');
         }

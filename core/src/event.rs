@@ -69,11 +69,15 @@ pub enum EventKind {
     PitchOver,
     /// The upper stage cut off at the energy of the target orbit.
     OrbitInsertion,
+    /// The entry guidance commanded a bank reversal (the lift turned to the other side).
+    BankReversal,
+    /// A cycle of the entry guidance computer (armed, never recorded).
+    GuidanceCycle,
 }
 
 impl EventKind {
     /// Every kind of event.
-    pub const ALL: [EventKind; 29] = [
+    pub const ALL: [EventKind; 31] = [
         Self::AltitudeReached,
         Self::GroundImpact,
         Self::SpeedReached,
@@ -103,6 +107,8 @@ impl EventKind {
         Self::FairingJettison,
         Self::PitchOver,
         Self::OrbitInsertion,
+        Self::BankReversal,
+        Self::GuidanceCycle,
     ];
 
     /// Machine-readable identifier (as in the JSON).
@@ -137,6 +143,8 @@ impl EventKind {
             Self::FairingJettison => "fairing-jettison",
             Self::PitchOver => "pitch-over",
             Self::OrbitInsertion => "orbit-insertion",
+            Self::BankReversal => "bank-reversal",
+            Self::GuidanceCycle => "guidance-cycle",
         }
     }
 

@@ -119,6 +119,9 @@ pub fn propagate(
     if let Some(a) = &world.ascent {
         cfg.ascent.next_ignition_s = a.stages.first().map_or(0.0, |s| s.coast_before_s);
     }
+    if let Some(g) = &world.entry_guidance {
+        cfg.guidance = g.initial_state(start.lat_rad, start.lon_rad, start.heading_rad);
+    }
     let mut run = Run {
         world,
         start,
@@ -176,7 +179,7 @@ pub fn propagate(
         let rhs = KeepingStepEnd::new(world, form, &cfg);
         let h_max = (stop.time_s - run.t)
             .min(kink_step_cap_s(world, form, &obs, &run.ig))
-            .min(schedule_step_cap_s(world, run.t, &run.ig));
+            .min(schedule_step_cap_s(world, &cfg, run.t, &run.ig));
         let step = match run.ig.step(&rhs, run.t, &run.y, h_max) {
             Ok(s) => s,
             Err(e) => break StopReason::IntegrationFailure(e.to_string()),
@@ -437,7 +440,11 @@ impl Run<'_> {
     /// Records a descent-sequence event at `o` and applies its action.
     fn act(&mut self, spec: &EventSpec, o: &Observation) -> Option<StopReason> {
         self.leave_terminal(o);
-        self.record(spec, o);
+        // A guidance cycle is not an event of the flight (one a second); a reversal it
+        // commands is (below).
+        if !matches!(spec.action, Action::GuidanceCycle) {
+            self.record(spec, o);
+        }
         let applied = apply(self.world, spec.action, o, &mut self.cfg);
         if let Some(kind) = applied.also {
             let mut also = *spec;

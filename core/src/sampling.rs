@@ -86,6 +86,12 @@ pub(crate) fn sample_of(
         } else {
             s.inertial_speed_m_s(world.omega_rad_s(), cg, ss, cp)
         },
+        bank_rad: c.bank_rad,
+        bank_command_rad: if world.entry_guidance.is_some() {
+            cfg.guidance.commanded_rad
+        } else {
+            c.bank_rad
+        },
         terms,
     }
 }

@@ -92,6 +92,11 @@ pub struct Sample {
     pub pitch_rad: f64,
     /// Inertial speed (m/s): the planet-relative velocity plus the surface's spin.
     pub inertial_speed_m_s: f64,
+    /// Bank angle flown (rad).
+    pub bank_rad: f64,
+    /// Bank angle commanded by the entry guidance at its last cycle (rad); the bank flown
+    /// without one.
+    pub bank_command_rad: f64,
     /// The size of each acceleration term of the full equations of motion here (m/s²).
     pub terms: TermMagnitudes,
 }
@@ -405,6 +410,7 @@ impl Trajectory {
                 "altitude_m": s.peak_dynamic_pressure.alt_m,
             },
             "touchdown": self.touchdown_json(),
+            "guidance": self.guidance_json(),
             "descent": self.descent_json(),
             "events": self.events.iter().map(|e| serde_json::json!({
                 "kind": e.kind.id(),

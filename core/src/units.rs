@@ -44,6 +44,11 @@ pub fn j_m2_to_j_cm2(q_j_m2: f64) -> f64 {
     q_j_m2 / CM2_PER_M2
 }
 
+/// Multiples of standard gravity g0 to an acceleration (m/s²).
+pub fn g_to_m_s2(g: f64) -> f64 {
+    g * G0_M_S2
+}
+
 /// Acceleration (m/s²) to multiples of standard gravity g0.
 pub fn m_s2_to_g(a_m_s2: f64) -> f64 {
     a_m_s2 / G0_M_S2

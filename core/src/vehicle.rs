@@ -61,6 +61,12 @@ pub enum Bank {
     ByTime(Schedule),
     /// σ (rad) as a function of planet-relative speed (m/s).
     BySpeed(Schedule),
+    /// σ flown by the closed-loop entry guidance (the world's `entry_guidance`), slewing
+    /// between its commands; `start_rad` is the pre-bank it starts with (rad).
+    Guided {
+        /// The bank at the start (rad).
+        start_rad: f64,
+    },
 }
 
 /// A point-mass entry vehicle.

@@ -63,6 +63,11 @@ pub struct World {
     /// Height of the ground above the reference sphere (m): where a run meets the surface,
     /// and what the descent guidance measures its height above.
     pub terrain_altitude_m: f64,
+    /// Where the flight aims (`[target]`), guided or not: its miss is reported.
+    pub target: Option<crate::guidance::entry::Target>,
+    /// The closed-loop entry guidance (`[guidance]` of an entry vehicle), which flies
+    /// [`crate::vehicle::Bank::Guided`]; shared, not copied, by the dispersed runs.
+    pub entry_guidance: Option<std::sync::Arc<crate::guidance::entry::EntryGuidance>>,
 }
 
 /// A scaling of the atmosphere's density, ρ × (factor + per_m h): a Monte Carlo run's

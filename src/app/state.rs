@@ -257,6 +257,9 @@ impl AppState {
         if moved(Input::Altitude) {
             st.altitude_km = Some(self.input(Input::Altitude));
         }
+        if moved(Input::Bank) && f.has_entry_guidance() {
+            f.guidance = None;
+        }
         let v = f.vehicle.get_or_insert_with(Default::default);
         let bv = &self.base_scenario.world.vehicle;
         if moved(Input::Beta) {
@@ -268,7 +271,8 @@ impl AppState {
             v.lift_to_drag = Some(self.input(Input::LiftToDrag));
         }
         if moved(Input::Bank) {
-            // A constant bank replaces the preset's schedule.
+            // A constant bank replaces the preset's schedule, or its entry guidance: the
+            // student flies the bank open loop.
             v.bank_deg = Some(self.input(Input::Bank));
             v.bank_schedule_time = None;
             v.bank_schedule_speed = None;

@@ -16,6 +16,7 @@ use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
 mod ascent_summary;
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
 mod figures;
+mod guidance_summary;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod montecarlo;
 #[cfg(feature = "render")]

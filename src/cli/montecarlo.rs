@@ -10,7 +10,9 @@ use clap::Args;
 use rayon::prelude::*;
 
 use super::{CliError, ScenarioSource, write};
-use crate::sim::dispersion::{Dispersions, MAX_RUNS, MonteCarlo, OUTCOMES, RunResult, statistics};
+use crate::sim::dispersion::{
+    Dispersions, MAX_RUNS, MISS_OUTCOMES, MonteCarlo, OUTCOMES, RunResult, statistics,
+};
 
 /// `edla montecarlo`.
 #[derive(Debug, Args)]
@@ -34,6 +36,11 @@ pub struct MonteCarloArgs {
     /// (default: the 3σ ellipse, 98.9 %; 0.9973, a 1-D 3σ interval's fraction, gives k = 3.44).
     #[arg(long, value_name = "P")]
     pub footprint_probability: Option<f64>,
+    /// Fly the same draws open loop too (the guided nominal's bank as a schedule, no
+    /// feedback) and set the two side by side: miss statistics and footprints
+    /// (`open_loop` in summary.json, open-loop-runs.csv).
+    #[arg(long)]
+    pub compare_open_loop: bool,
 }
 
 /// Flies the runs of `mc` on `threads` threads, reporting each finished run to `progress`;
@@ -111,7 +118,27 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
         .ok_or_else(|| CliError("cancelled".into()))?;
     bar.finish_and_clear();
     let elapsed = t0.elapsed().as_secs_f64();
-    let summary = mc.summary_json(&results);
+    let mut summary = mc.summary_json(&results);
+    let open = if a.compare_open_loop {
+        if sc.world.entry_guidance.is_none() {
+            return Err(CliError(
+                "--compare-open-loop: the scenario has no entry guidance ([guidance] kind = \"msl\") to compare with".into(),
+            ));
+        }
+        let mut open = MonteCarlo::new(&sc.open_loop(), mc.dispersions.clone());
+        open.footprint_sigma = mc.footprint_sigma;
+        let r = run_parallel(&open, threads, &cancel, &|| {})?
+            .ok_or_else(|| CliError("cancelled".into()))?;
+        summary["open_loop"] = open.summary_json(&r);
+        write(
+            &a.out.join("open-loop-runs.csv"),
+            "--out",
+            &open.runs_csv(&r),
+        )?;
+        Some((open, r))
+    } else {
+        None
+    };
     let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
     write(&a.out.join("summary.json"), "--out", &text)?;
     write(&a.out.join("runs.csv"), "--out", &mc.runs_csv(&results))?;
@@ -137,17 +164,22 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
         "\n{:<28} {:>12} {:>10} {:>12} {:>12} {:>12} {:>12}",
         "outcome", "nominal", "mean", "std", "p01", "p50", "p99"
     );
-    for (k, name) in OUTCOMES.iter().enumerate() {
-        let v: Vec<f64> = crate::sim::dispersion::flown(&results)
-            .map(|o| o.values[k])
+    for name in OUTCOMES.iter().chain(&MISS_OUTCOMES) {
+        let v: Option<Vec<f64>> = crate::sim::dispersion::flown(&results)
+            .map(|o| o.value(name))
             .collect();
-        if let Some(s) = statistics(&v) {
+        if let (Some(s), Some(nominal)) =
+            (v.as_deref().and_then(statistics), mc.nominal.value(name))
+        {
             let _ = writeln!(
                 o,
-                "{name:<28} {:>12.4} {:>10.4} {:>12.4} {:>12.4} {:>12.4} {:>12.4}",
-                mc.nominal.values[k], s.mean, s.std, s.p01, s.p50, s.p99
+                "{name:<28} {nominal:>12.4} {:>10.4} {:>12.4} {:>12.4} {:>12.4} {:>12.4}",
+                s.mean, s.std, s.p01, s.p50, s.p99
             );
         }
+    }
+    if let Some((open, r)) = &open {
+        open_loop_text(&mut o, (&mc, &results), (open, r));
     }
     if let Some(f) = mc.footprint(&results, mc.footprint_sigma) {
         let _ = writeln!(
@@ -187,6 +219,53 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
         let _ = writeln!(o, "wrote {}", png.display());
     }
     Ok(o)
+}
+
+/// The guided and the open-loop runs side by side: the miss's median and 99th percentile, and
+/// the footprints' sizes (their areas' ratio).
+fn open_loop_text(
+    o: &mut String,
+    (guided, g_runs): (&MonteCarlo, &[RunResult]),
+    (open, o_runs): (&MonteCarlo, &[RunResult]),
+) {
+    let miss = |runs: &[RunResult]| {
+        let v: Option<Vec<f64>> = crate::sim::dispersion::flown(runs)
+            .map(|x| x.value("miss_distance_km"))
+            .collect();
+        v.as_deref().and_then(statistics)
+    };
+    let _ = writeln!(
+        o,
+        "\n{:<12} {:>14} {:>14} {:>26}",
+        "the same draws", "miss p50 (km)", "miss p99 (km)", "footprint (km × km)"
+    );
+    let mut areas = Vec::new();
+    for (name, mc, runs) in [("guided", guided, g_runs), ("open loop", open, o_runs)] {
+        let m = miss(runs);
+        let f = mc.footprint(runs, mc.footprint_sigma);
+        if let Some(f) = &f {
+            areas.push(f.semi_major_km * f.semi_minor_km);
+        }
+        let _ = writeln!(
+            o,
+            "{name:<12} {:>14} {:>14} {:>26}",
+            m.map_or("—".into(), |s| format!("{:.2}", s.p50)),
+            m.map_or("—".into(), |s| format!("{:.2}", s.p99)),
+            f.map_or("—".into(), |f| format!(
+                "{:.2} × {:.2}",
+                f.semi_major_km, f.semi_minor_km
+            )),
+        );
+    }
+    if let [g, op] = areas[..]
+        && g > 0.0
+    {
+        let _ = writeln!(
+            o,
+            "the guided footprint is {:.1}× smaller in area than the open-loop one",
+            op / g
+        );
+    }
 }
 
 /// Runs drawn faintly behind the nominal one in the footprint figure.

@@ -6,6 +6,7 @@
 mod common;
 
 mod commands;
+mod guidance;
 mod missions;
 mod montecarlo;
 mod properties;

@@ -102,6 +102,8 @@ pub struct Configuration {
     pub engine: EngineStatus,
     /// A launch vehicle's staging sequence.
     pub ascent: crate::ascent::AscentStatus,
+    /// The entry guidance computer's state (its phase, command and bank slew).
+    pub guidance: crate::guidance::entry::GuidanceState,
 }
 
 impl Configuration {

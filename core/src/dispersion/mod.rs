@@ -11,7 +11,7 @@
 mod outcome;
 mod statistics;
 
-pub use outcome::{OUTCOMES, Outcome, RunResult, count_by, flown, refused_by_key};
+pub use outcome::{MISS_OUTCOMES, OUTCOMES, Outcome, RunResult, count_by, flown, refused_by_key};
 pub use statistics::{
     Footprint, Statistics, ellipse_probability, ellipse_sigma_for, footprint, statistics,
     tangent_plane_km,
@@ -303,6 +303,9 @@ impl Scenario {
                     }
                     Bank::ByTime(t)
                 }
+                Bank::Guided { start_rad } => Bank::Guided {
+                    start_rad: *start_rad,
+                },
                 Bank::BySpeed(t) => {
                     let mut t = t.clone();
                     for y in t.y.iter_mut() {
@@ -415,6 +418,16 @@ impl MonteCarlo {
                 );
             }
         }
+        // Against a target: the miss's statistics (every flown run has one).
+        for (k, name) in MISS_OUTCOMES.iter().enumerate() {
+            let v: Option<Vec<f64>> = flown(results).map(|o| o.miss_km.map(|m| m[k])).collect();
+            if let Some(s) = v.as_deref().and_then(statistics) {
+                stats.insert(
+                    name.to_string(),
+                    serde_json::to_value(s).unwrap_or_default(),
+                );
+            }
+        }
         let mut inputs = serde_json::Map::new();
         for (p, _) in &self.dispersions.spreads {
             let v: Vec<f64> = results.iter().map(|r| r.draw.of(*p)).collect();
@@ -437,11 +450,19 @@ impl MonteCarlo {
         ));
         // Refused runs, counted by the key whose dispersed value left its range.
         let refused = as_map(refused_by_key(results));
-        let nominal: serde_json::Map<String, serde_json::Value> = OUTCOMES
+        let mut nominal: serde_json::Map<String, serde_json::Value> = OUTCOMES
             .iter()
             .zip(self.nominal.values)
             .map(|(k, v)| (k.to_string(), v.into()))
             .collect();
+        if let Some(m) = self.nominal.miss_km {
+            nominal.extend(
+                MISS_OUTCOMES
+                    .iter()
+                    .zip(m)
+                    .map(|(k, v)| (k.to_string(), v.into())),
+            );
+        }
         serde_json::json!({
             "scenario": self.base.name,
             "runs": results.len(),
@@ -495,6 +516,12 @@ impl MonteCarlo {
         for name in OUTCOMES {
             let _ = write!(out, ",{name}");
         }
+        let aimed = self.base.world.target.is_some();
+        if aimed {
+            for name in MISS_OUTCOMES {
+                let _ = write!(out, ",{name}");
+            }
+        }
         out.push_str(",stop_reason,refused_key\n");
         for r in results {
             let _ = write!(out, "{}", r.index);
@@ -506,10 +533,17 @@ impl MonteCarlo {
                     for v in o.values {
                         let _ = write!(out, ",{v}");
                     }
+                    if aimed {
+                        for v in o.miss_km.unwrap_or([f64::NAN; MISS_OUTCOMES.len()]) {
+                            let _ = write!(out, ",{v}");
+                        }
+                    }
                     let _ = writeln!(out, ",{},", o.stop_reason);
                 }
                 Err(e) => {
-                    out.push_str(&",".repeat(OUTCOMES.len()));
+                    out.push_str(
+                        &",".repeat(OUTCOMES.len() + if aimed { MISS_OUTCOMES.len() } else { 0 }),
+                    );
                     let _ = writeln!(out, ",refused,{}", e.key);
                 }
             }

@@ -21,11 +21,21 @@ pub const OUTCOMES: [&str; 10] = [
     "final_longitude_deg",
 ];
 
+/// The outcomes of a run against its `[target]` (km), where the target condition is met: the
+/// miss distance, its downrange part (positive long) and its crossrange part (positive right).
+pub const MISS_OUTCOMES: [&str; 3] = [
+    "miss_distance_km",
+    "miss_downrange_km",
+    "miss_crossrange_km",
+];
+
 /// One run's outcomes, in [`OUTCOMES`] order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
     /// The values.
     pub values: [f64; OUTCOMES.len()],
+    /// The miss, in [`MISS_OUTCOMES`] order, for a scenario with a `[target]`.
+    pub miss_km: Option<[f64; MISS_OUTCOMES.len()]>,
     /// Why it stopped (the stop reason's id).
     pub stop_reason: &'static str,
 }
@@ -122,7 +132,22 @@ impl Outcome {
                 rad_to_deg(lat),
                 rad_to_deg(lon),
             ],
+            miss_km: t.guidance_report().map(|g| {
+                [
+                    m_to_km(g.miss_distance_m),
+                    m_to_km(g.downrange_error_m),
+                    m_to_km(g.crossrange_error_m),
+                ]
+            }),
             stop_reason: t.stop_reason.id(),
         }
+    }
+
+    /// The value of outcome `name`, a miss outcome's among them.
+    pub fn value(&self, name: &str) -> Option<f64> {
+        self.get(name).or_else(|| {
+            let i = MISS_OUTCOMES.iter().position(|n| *n == name)?;
+            self.miss_km.map(|m| m[i])
+        })
     }
 }

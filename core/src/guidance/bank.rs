@@ -1,5 +1,6 @@
-//! The open-loop bank programmes as guidance laws: a constant σ, or σ interpolated against time
-//! or against the planet-relative speed (the presets' schedules, fitted to their flights).
+//! The bank programmes as guidance laws: a constant σ, or σ interpolated against time or against
+//! the planet-relative speed (the presets' schedules, fitted to their flights), or the closed
+//! loop's slew ([`super::entry`]).
 
 use super::{Command, Guidance, Observed};
 use crate::vehicle::Bank;
@@ -13,6 +14,7 @@ impl Bank {
             Bank::Constant(s) => *s,
             Bank::ByTime(s) => s.at(t_s),
             Bank::BySpeed(s) => s.at(speed_m_s),
+            Bank::Guided { start_rad } => *start_rad,
         }
     }
 }
@@ -20,8 +22,14 @@ impl Bank {
 impl Guidance for Bank {
     #[inline]
     fn command(&self, _world: &World, o: &Observed) -> Command {
+        let t = o.kinematics.t_s;
+        let bank_rad = match self {
+            // The closed loop's slew between its commands, carried by the configuration.
+            Bank::Guided { .. } => o.cfg.guidance.slew.angle_rad(t),
+            _ => self.at(t, o.kinematics.speed_m_s),
+        };
         Command {
-            bank_rad: Some(self.at(o.kinematics.t_s, o.kinematics.speed_m_s)),
+            bank_rad: Some(bank_rad),
             thrust: None,
         }
     }

@@ -6,6 +6,8 @@
 //! - the launch vehicle's laws (the held start path and gravity turn, the pitch table, fixed
 //!   attitude, E-guidance to a target altitude, and the yaw steering that keeps the ground track
 //!   a great circle): [`ascent`];
+//! - closed-loop entry guidance to a target (MSL's entry terminal point controller, the Apollo
+//!   final-phase law with a pre-bank and a heading alignment): [`entry`];
 //! - the descent engine's laws (gravity-turn suicide burn, constant thrust, Apollo's explicit
 //!   law to a gate then vertical descent): [`descent`].
 //!
@@ -15,6 +17,7 @@
 pub mod ascent;
 pub mod bank;
 pub mod descent;
+pub mod entry;
 
 use crate::descent::{Configuration, EngineStatus};
 use crate::forces::Kinematics;

@@ -20,6 +20,8 @@ pub enum Conversion {
     Kilo,
     /// Degrees to radians.
     Degrees,
+    /// Multiples of standard gravity g₀ to m/s².
+    Gravities,
 }
 
 impl Conversion {
@@ -29,6 +31,7 @@ impl Conversion {
             Self::Si => v,
             Self::Kilo => km_to_m(v),
             Self::Degrees => deg_to_rad(v),
+            Self::Gravities => crate::units::g_to_m_s2(v),
         }
     }
 
@@ -38,6 +41,7 @@ impl Conversion {
             Self::Si => v,
             Self::Kilo => m_to_km(v),
             Self::Degrees => rad_to_deg(v),
+            Self::Gravities => crate::units::m_s2_to_g(v),
         }
     }
 }

@@ -44,7 +44,10 @@ impl ScenarioFile {
                     "vehicle.fairing_jettison_altitude_km",
                     v.fairing_jettison_altitude_km.is_some(),
                 ),
-                ("guidance", self.guidance.is_some()),
+                (
+                    "guidance",
+                    self.guidance.is_some() && !self.has_entry_guidance(),
+                ),
                 (
                     "stop.at",
                     self.stop.as_ref().is_some_and(|s| s.at.is_some()),

@@ -32,8 +32,11 @@ pub struct ScenarioFile {
     pub parachutes: Option<Vec<ParachuteFile>>,
     /// `[[stages]]` of a launch vehicle, bottom stage first.
     pub stages: Option<Vec<StageFile>>,
-    /// `[guidance]` of a launch vehicle.
+    /// `[guidance]`: a launch vehicle's ascent laws, or an entry vehicle's closed-loop entry
+    /// guidance (`kind = "msl"`).
     pub guidance: Option<GuidanceFile>,
+    /// `[target]`: where the flight aims; its miss is reported.
+    pub target: Option<TargetFile>,
     /// `[dispersions]`: the Monte Carlo of `edla montecarlo`.
     pub dispersions: Option<DispersionsFile>,
 }
@@ -110,12 +113,44 @@ pub struct StageFile {
     pub coast_before_s: Option<f64>,
 }
 
+/// `[target]`.
+#[derive(Debug, Clone, Default, Deserialize, serde::Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TargetFile {
+    /// Latitude (deg).
+    pub latitude_deg: Option<f64>,
+    /// Longitude (deg).
+    pub longitude_deg: Option<f64>,
+    /// The miss is measured where the speed falls to this (km/s); omitted: at the stop.
+    pub speed_km_s: Option<f64>,
+}
+
 /// `[guidance]`.
 #[derive(Debug, Clone, Default, Deserialize, serde::Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct GuidanceFile {
-    /// `gravity-turn | pitch-table`.
+    /// A launch vehicle's `gravity-turn | pitch-table`, or an entry vehicle's `msl`.
     pub kind: Option<String>,
+    /// Entry: largest bank rate (deg/s).
+    pub bank_rate_deg_s: Option<f64>,
+    /// Entry: largest bank acceleration (deg/s²).
+    pub bank_acceleration_deg_s2: Option<f64>,
+    /// Entry: guidance cycle (s).
+    pub cycle_s: Option<f64>,
+    /// Entry: over-control gain K3 of the range control.
+    pub overcontrol_gain: Option<f64>,
+    /// Entry: the drag (g) from which range control flies.
+    pub range_control_start_g: Option<f64>,
+    /// Entry: below this speed (km/s) the heading is aligned with the target (0: never).
+    pub heading_alignment_speed_km_s: Option<f64>,
+    /// Entry: heading alignment's bank per heading error (deg/deg).
+    pub heading_alignment_gain: Option<f64>,
+    /// Entry: the crossrange corridor's half-width at the start speed (km).
+    pub crossrange_corridor_entry_km: Option<f64>,
+    /// Entry: its half-width at the target speed (km).
+    pub crossrange_corridor_final_km: Option<f64>,
+    /// Entry: above this deceleration (g) fly full lift up.
+    pub max_deceleration_g: Option<f64>,
     /// Gravity turn: pitch over when the altitude (km) rises through this value.
     pub pitch_over_altitude_km: Option<f64>,
     /// Gravity turn: pitch over at this time (s).

@@ -8,6 +8,7 @@ mod ascent;
 mod checks;
 mod descent;
 mod dispersions;
+mod entry_guidance;
 mod file;
 mod presets;
 mod validate;

@@ -15,7 +15,7 @@ pub struct Preset {
 }
 
 /// The built-in scenarios; the first is the default.
-pub const PRESETS: [Preset; 18] = [
+pub const PRESETS: [Preset; 19] = [
     Preset {
         id: "fire-ii",
         toml: include_str!("../../../scenarios/fire-ii.toml"),
@@ -51,6 +51,10 @@ pub const PRESETS: [Preset; 18] = [
     Preset {
         id: "msl",
         toml: include_str!("../../../scenarios/msl.toml"),
+    },
+    Preset {
+        id: "msl-guided",
+        toml: include_str!("../../../scenarios/msl-guided.toml"),
     },
     Preset {
         id: "pathfinder",

@@ -143,6 +143,8 @@ impl ScenarioFile {
             ascent,
             density_scale: Default::default(),
             terrain_altitude_m: km_to_m(terrain_km),
+            target: None,
+            entry_guidance: None,
         };
         if frame == StartFrame::Inertial {
             // The published inertial state, seen from the atmosphere that turns with the planet
@@ -164,7 +166,9 @@ impl ScenarioFile {
         }
         let stop = self.stop(alt_km, speed_km_s, lands)?;
         let method = self.method()?;
-        Ok(Scenario {
+        let mut world = world;
+        world.target = self.target(speed_km_s)?;
+        let mut sc = Scenario {
             name: self.name.clone().unwrap_or_else(|| "unnamed".into()),
             description: self.description.clone().unwrap_or_default(),
             world,
@@ -173,7 +177,11 @@ impl ScenarioFile {
             stop,
             method,
             dispersions: self.dispersions()?,
-        })
+        };
+        if let Some(g) = self.entry_guidance(&sc)? {
+            super::entry_guidance::install(&mut sc, g);
+        }
+        Ok(sc)
     }
 
     fn stop(

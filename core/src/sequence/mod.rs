@@ -104,6 +104,8 @@ pub(crate) enum Action {
     Insertion,
     /// On a held path the speed falls to zero: the top of a vertical flight.
     HeldApogee,
+    /// A cycle of the entry guidance computer: a new bank command.
+    GuidanceCycle,
 }
 
 /// An event: what it records, the quantity it watches, the threshold and the crossing.
@@ -395,6 +397,18 @@ pub(crate) fn sequence_specs(world: &World, cfg: &Configuration) -> Vec<EventSpe
     if let Some(a) = &world.ascent {
         specs.extend(ascent_specs(world, a, &cfg.ascent));
     }
+    // The entry guidance flies until a canopy opens (the capsule then hangs below it).
+    if world.entry_guidance.is_some() && !cfg.any_chute_deployed() {
+        specs.push(
+            EventSpec::new(
+                EventKind::GuidanceCycle,
+                Quantity::Time,
+                cfg.guidance.next_cycle_s,
+                Up,
+            )
+            .with(Action::GuidanceCycle),
+        );
+    }
     specs
 }
 
@@ -530,6 +544,13 @@ pub(crate) fn apply(
         | Action::Insertion => {
             if let Some(a) = &world.ascent {
                 apply_ascent(a, action, o, &mut cfg.ascent, &mut out);
+            }
+        }
+        Action::GuidanceCycle => {
+            if let Some(g) = &world.entry_guidance
+                && g.cycle(world, o, &mut cfg.guidance)
+            {
+                out.also = Some(EventKind::BankReversal);
             }
         }
         Action::Record | Action::Stop(_) | Action::SwitchToCartesian | Action::HeldApogee => {}

@@ -7,7 +7,7 @@
 use edla_core::scenario::{PRESETS, preset};
 
 /// Preset id and its digest (hex hash, number of samples).
-const DIGESTS: [(&str, &str); 18] = [
+const DIGESTS: [(&str, &str); 19] = [
     ("fire-ii", "df4375d85253878a-81"),
     ("apollo", "763be683c2842b77-166"),
     ("apollo-skip", "cc790f8181eb721a-31"),
@@ -17,6 +17,8 @@ const DIGESTS: [(&str, &str); 18] = [
     ("stardust", "e8a45b954ab8f882-214"),
     ("hayabusa", "3c493e3d795d0845-96"),
     ("msl", "2d91d416db76c832-77"),
+    // New with the guidance issue (#25): MSL flown by its entry guidance.
+    ("msl-guided", "f91e5bb24ed4a0b2-683"),
     ("pathfinder", "132eb89077375ae4-161"),
     ("apollo-lm", "32d074f4a467470f-104"),
     ("huygens", "9ba17aafd75de626-334"),

@@ -11,6 +11,7 @@ mod continuous_output;
 mod descent;
 mod digests;
 mod dispersion;
+mod entry_guidance;
 mod entry_theory;
 mod events;
 mod kepler;

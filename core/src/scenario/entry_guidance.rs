@@ -1,0 +1,331 @@
+//! Validation of `[target]` and of an entry vehicle's `[guidance]` (the closed-loop entry
+//! guidance), and the design of its reference trajectory from the nominal flight.
+
+use std::sync::Arc;
+
+use super::checks::{choice, ranged, required};
+use super::{Scenario, ScenarioError, ScenarioFile};
+use crate::guidance::entry::{EntryGuidance, EntryLaw, Reference, Target, Unreachable};
+use crate::math::DetMath;
+use crate::params::{self as P, Param};
+use crate::trajectory::Trajectory;
+use crate::units::{m_to_km, rad_to_deg};
+use crate::vehicle::Bank;
+
+/// The `[guidance] kind`s of an entry vehicle.
+pub const ENTRY_GUIDANCE_KINDS: [&str; 1] = ["msl"];
+
+/// MSL's defaults (Mendeck & Craig, AIAA 2011-6639): range control from 0.2 g₀ of drag,
+/// heading alignment below 1.1 km/s. The bank limits (20°/s, 5°/s²), the 1 s cycle, Apollo's
+/// over-control gain 4, the heading alignment's gain 8 (degrees of bank per degree of heading error) within ±30° and the corridor
+/// (25 km at entry narrowing to 3 km) are this file's choices, stated in the scenario's
+/// guidance section of the JSON.
+const DEFAULT_BANK_RATE_DEG_S: f64 = 20.0;
+const DEFAULT_BANK_ACCELERATION_DEG_S2: f64 = 5.0;
+const DEFAULT_CYCLE_S: f64 = 1.0;
+const DEFAULT_OVERCONTROL_GAIN: f64 = 4.0;
+const DEFAULT_RANGE_CONTROL_START_G: f64 = 0.2;
+const DEFAULT_HEADING_ALIGNMENT_SPEED_KM_S: f64 = 1.1;
+const DEFAULT_HEADING_ALIGNMENT_GAIN: f64 = 8.0;
+const HEADING_ALIGNMENT_MAX_BANK_DEG: f64 = 30.0;
+const DEFAULT_CORRIDOR_ENTRY_KM: f64 = 25.0;
+const DEFAULT_CORRIDOR_FINAL_KM: f64 = 3.0;
+
+/// A row's value in SI: the file's (checked against the row's range) or the default.
+fn si(p: &Param, v: Option<f64>, default: f64) -> Result<f64, ScenarioError> {
+    Ok(p.conversion.to_si(p.check(v.unwrap_or(default))?))
+}
+
+impl ScenarioFile {
+    /// Whether `[guidance]` is an entry vehicle's (its kind one of [`ENTRY_GUIDANCE_KINDS`]).
+    pub fn has_entry_guidance(&self) -> bool {
+        self.stages.is_none()
+            && self
+                .guidance
+                .as_ref()
+                .and_then(|g| g.kind.as_deref())
+                .is_some_and(|k| ENTRY_GUIDANCE_KINDS.contains(&k))
+    }
+
+    /// `[target]` in SI, checked (its speed below the start speed `start_speed_km_s`).
+    pub(super) fn target(&self, start_speed_km_s: f64) -> Result<Option<Target>, ScenarioError> {
+        let Some(t) = &self.target else {
+            return Ok(None);
+        };
+        let lat = required("target.latitude_deg", t.latitude_deg, "latitude in degrees")?;
+        let lon = required(
+            "target.longitude_deg",
+            t.longitude_deg,
+            "longitude in degrees",
+        )?;
+        let speed_m_s = match t.speed_km_s {
+            Some(v) => Some(P::TARGET_SPEED.conversion.to_si(ranged(
+                P::TARGET_SPEED.key,
+                v,
+                0.0,
+                true,
+                start_speed_km_s,
+                "km/s (the start speed is the upper bound)",
+            )?)),
+            None => None,
+        };
+        Ok(Some(Target {
+            lat_rad: P::TARGET_LATITUDE
+                .conversion
+                .to_si(P::TARGET_LATITUDE.check(lat)?),
+            lon_rad: P::TARGET_LONGITUDE
+                .conversion
+                .to_si(P::TARGET_LONGITUDE.check(lon)?),
+            speed_m_s,
+        }))
+    }
+
+    /// An entry vehicle's closed-loop guidance for the validated scenario `sc` (its target
+    /// set), with the reference designed from its nominal flight. `None` without one.
+    pub(super) fn entry_guidance(
+        &self,
+        sc: &Scenario,
+    ) -> Result<Option<EntryGuidance>, ScenarioError> {
+        if !self.has_entry_guidance() {
+            return Ok(None);
+        }
+        let g = self.guidance.as_ref().expect("has_entry_guidance");
+        let kind = choice(
+            "guidance.kind",
+            g.kind.as_deref().unwrap_or_default(),
+            &ENTRY_GUIDANCE_KINDS,
+        )?;
+        for (key, given) in [
+            (
+                "guidance.pitch_over_altitude_km",
+                g.pitch_over_altitude_km.is_some(),
+            ),
+            ("guidance.pitch_over_time_s", g.pitch_over_time_s.is_some()),
+            (
+                "guidance.pitch_over_speed_m_s",
+                g.pitch_over_speed_m_s.is_some(),
+            ),
+            (
+                "guidance.pitch_over_flight_path_deg",
+                g.pitch_over_flight_path_deg.is_some(),
+            ),
+            ("guidance.pitch_table", g.pitch_table.is_some()),
+            ("guidance.upper_stage_law", g.upper_stage_law.is_some()),
+            ("guidance.upper_from_stage", g.upper_from_stage.is_some()),
+            (
+                "guidance.target_altitude_km",
+                g.target_altitude_km.is_some(),
+            ),
+            ("guidance.upper_pitch_deg", g.upper_pitch_deg.is_some()),
+        ] {
+            if given {
+                return Err(ScenarioError::new(
+                    key,
+                    format!("applies to a launch vehicle's guidance, not to kind = {kind:?}"),
+                ));
+            }
+        }
+        let v = &sc.world.vehicle;
+        if v.lift_to_drag == 0.0 {
+            return Err(ScenarioError::new(
+                "guidance.kind",
+                format!(
+                    "{kind:?} steers the lift, and the vehicle has none (vehicle.lift_to_drag = 0): give it a lift-to-drag ratio or remove [guidance]"
+                ),
+            ));
+        }
+        let file_vehicle = self.vehicle.clone().unwrap_or_default();
+        for (key, given) in [
+            ("vehicle.bank_deg", file_vehicle.bank_deg.is_some()),
+            (
+                "vehicle.bank_schedule_time",
+                file_vehicle.bank_schedule_time.is_some(),
+            ),
+            (
+                "vehicle.bank_schedule_speed",
+                file_vehicle.bank_schedule_speed.is_some(),
+            ),
+        ] {
+            if given {
+                return Err(ScenarioError::new(
+                    key,
+                    format!("the bank is flown by [guidance] kind = {kind:?}: remove {key}"),
+                ));
+            }
+        }
+        let target = sc.world.target.ok_or_else(|| {
+            ScenarioError::new(
+                "target",
+                format!("missing block [target] (latitude_deg, longitude_deg, speed_km_s): kind = {kind:?} steers to it"),
+            )
+        })?;
+        let target_speed_m_s = target.speed_m_s.ok_or_else(|| {
+            ScenarioError::new(
+                "target.speed_km_s",
+                "missing: the guidance aims at the target when the speed falls to it (e.g. the parachute deploy)",
+            )
+        })?;
+        let corridor = (
+            si(
+                &P::GUIDANCE_CORRIDOR_ENTRY,
+                g.crossrange_corridor_entry_km,
+                DEFAULT_CORRIDOR_ENTRY_KM,
+            )?,
+            si(
+                &P::GUIDANCE_CORRIDOR_FINAL,
+                g.crossrange_corridor_final_km,
+                DEFAULT_CORRIDOR_FINAL_KM,
+            )?,
+        );
+        let r = sc.world.planet.radius_m;
+        let max_deceleration_m_s2 = match g.max_deceleration_g {
+            Some(x) => Some(si(&P::GUIDANCE_MAX_DECELERATION, Some(x), x)?),
+            None => None,
+        };
+        let heading_alignment_speed_m_s = si(
+            &P::GUIDANCE_HEADING_ALIGNMENT_SPEED,
+            g.heading_alignment_speed_km_s,
+            DEFAULT_HEADING_ALIGNMENT_SPEED_KM_S,
+        )?;
+        let design = |final_cos_bank: f64| {
+            Reference::design(
+                &sc.world,
+                &sc.start,
+                &sc.stop,
+                sc.method,
+                &target,
+                target_speed_m_s,
+                (heading_alignment_speed_m_s, final_cos_bank),
+            )
+            .map_err(|u| unreachable_error(&u))
+        };
+        let mut guidance = EntryGuidance {
+            // The one kind so far (checked above).
+            law: EntryLaw::Msl,
+            target,
+            target_speed_m_s,
+            max_bank_rate_rad_s: si(
+                &P::GUIDANCE_BANK_RATE,
+                g.bank_rate_deg_s,
+                DEFAULT_BANK_RATE_DEG_S,
+            )?,
+            max_bank_accel_rad_s2: si(
+                &P::GUIDANCE_BANK_ACCELERATION,
+                g.bank_acceleration_deg_s2,
+                DEFAULT_BANK_ACCELERATION_DEG_S2,
+            )?,
+            cycle_s: si(&P::GUIDANCE_CYCLE, g.cycle_s, DEFAULT_CYCLE_S)?,
+            overcontrol_gain: si(
+                &P::GUIDANCE_OVERCONTROL_GAIN,
+                g.overcontrol_gain,
+                DEFAULT_OVERCONTROL_GAIN,
+            )?,
+            range_control_start_m_s2: si(
+                &P::GUIDANCE_RANGE_CONTROL_START,
+                g.range_control_start_g,
+                DEFAULT_RANGE_CONTROL_START_G,
+            )?,
+            heading_alignment_speed_m_s,
+            heading_alignment_gain: si(
+                &P::GUIDANCE_HEADING_ALIGNMENT_GAIN,
+                g.heading_alignment_gain,
+                DEFAULT_HEADING_ALIGNMENT_GAIN,
+            )?,
+            heading_alignment_max_bank_rad: HEADING_ALIGNMENT_MAX_BANK_DEG.to_radians(),
+            corridor_rad: (corridor.0 / r, corridor.1 / r),
+            start_speed_m_s: sc.start.speed_m_s,
+            max_deceleration_m_s2,
+            reference: design(1.0)?,
+        };
+        // The heading alignment turns the lift sideways, so it flies less range than lift up:
+        // the reference's last leg flies the nominal guided flight's mean cos σ there (one
+        // iteration: the nominal flown with the first reference, its heading alignment's
+        // time-weighted mean cos σ, the reference designed again).
+        if heading_alignment_speed_m_s > target_speed_m_s {
+            let mut nominal = sc.clone();
+            install(&mut nominal, guidance.clone());
+            let c = mean_cos_bank_below(&nominal.run(), heading_alignment_speed_m_s);
+            if let Some(c) = c.filter(|c| *c < 1.0) {
+                guidance.reference = design(c)?;
+            }
+        }
+        Ok(Some(guidance))
+    }
+}
+
+/// The time-weighted mean of cos σ flown below `speed_m_s` (trapezoids over the samples);
+/// `None` if the flight never gets there.
+fn mean_cos_bank_below(t: &Trajectory, speed_m_s: f64) -> Option<f64> {
+    let (mut sum, mut span) = (0.0, 0.0);
+    for w in t.samples.windows(2) {
+        if w[0].speed_m_s < speed_m_s {
+            let dt = w[1].t_s - w[0].t_s;
+            sum += 0.5 * dt * (w[0].bank_rad.dcos() + w[1].bank_rad.dcos());
+            span += dt;
+        }
+    }
+    (span > 0.0).then(|| sum / span)
+}
+
+/// The error of a target no reference reaches: the target's range beside the shortest and the
+/// longest the flight reaches.
+fn unreachable_error(u: &Unreachable) -> ScenarioError {
+    let up = match &u.lift_up {
+        Ok(m) => format!("{:.1} km with full lift up", m_to_km(*m)),
+        Err(s) => format!("no range with full lift up (it stops with {})", s.id()),
+    };
+    let short = match u.shortest {
+        Some((m, bank)) if bank >= std::f64::consts::PI - 1e-12 => {
+            format!("{:.1} km with full lift down", m_to_km(m))
+        }
+        Some((m, bank)) => format!(
+            "{:.1} km banked {:.1}° (steeper flights hit the ground before the target speed)",
+            m_to_km(m),
+            rad_to_deg(bank)
+        ),
+        None => "no range at any bank (every flight stops before the target speed)".into(),
+    };
+    ScenarioError::new(
+        "target",
+        format!(
+            "beyond the reachable footprint: the target is {:.1} km from the start, and the flight reaches {short} and {up} (at the target speed)",
+            m_to_km(u.target_range_m),
+        ),
+    )
+}
+
+/// Sets the guided bank of `sc`'s vehicle to the reference's pre-bank once the guidance is
+/// designed (its sign is the guidance's initial state's).
+pub(super) fn install(sc: &mut Scenario, g: EntryGuidance) {
+    let state = g.initial_state(sc.start.lat_rad, sc.start.lon_rad, sc.start.heading_rad);
+    sc.world.vehicle.bank = Bank::Guided {
+        start_rad: state.commanded_rad,
+    };
+    sc.world.entry_guidance = Some(Arc::new(g));
+}
+
+impl Scenario {
+    /// The same flight without its feedback: the entry guidance replaced by the bank its
+    /// nominal run flew, as a schedule in time (linear between the run's samples), so that a
+    /// dispersed run flies the nominal's bank whatever happens (what `--compare-open-loop`
+    /// sets beside the guided runs). A scenario without entry guidance is returned as it is.
+    pub fn open_loop(&self) -> Scenario {
+        if self.world.entry_guidance.is_none() {
+            return self.clone();
+        }
+        let nominal = self.run();
+        let mut points: Vec<(f64, f64)> = Vec::with_capacity(nominal.samples.len());
+        for s in &nominal.samples {
+            if points.last().is_none_or(|p| s.t_s > p.0) {
+                points.push((s.t_s, s.bank_rad));
+            }
+        }
+        let mut sc = self.clone();
+        sc.world.entry_guidance = None;
+        sc.world.vehicle.bank = match crate::vehicle::Schedule::new(&points) {
+            Ok(s) => Bank::ByTime(s),
+            Err(_) => Bank::Constant(points.first().map_or(0.0, |p| p.1)),
+        };
+        sc
+    }
+}

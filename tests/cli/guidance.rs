@@ -1,0 +1,150 @@
+//! Guided entry through the binary: the guidance section of the JSON, the guidance columns of
+//! the CSV and the summary's lines; the Monte Carlo's miss statistics and its open-loop
+//! comparison; a target out of reach and a comparison without guidance as one-line errors.
+
+use crate::common::cli::edla;
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    crate::common::cli::tmp("cli-guidance-test", name)
+}
+
+fn ok(out: &std::process::Output) -> String {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn simulate_a_guided_entry_writes_its_miss_reversals_and_columns() {
+    let (json, csv) = (tmp("msl-guided.json"), tmp("msl-guided.csv"));
+    let text = ok(&edla(&[
+        "simulate",
+        "--preset",
+        "msl-guided",
+        "--json",
+        json.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]));
+    assert!(
+        text.contains("guidance: msl (reference bank") && text.contains("bank reversals:"),
+        "{text}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let g = &v["guidance"];
+    assert_eq!(g["kind"], "msl");
+    let miss = g["miss_distance_km"].as_f64().unwrap();
+    assert!(miss < 1.0, "{miss}");
+    for k in [
+        "downrange_error_km",
+        "crossrange_error_km",
+        "reference_bank_deg",
+    ] {
+        assert!(g[k].is_f64(), "guidance.{k}");
+    }
+    let reversals = g["bank_reversals"].as_array().unwrap();
+    assert!(!reversals.is_empty());
+    for r in reversals {
+        let (a, b) = (
+            r["from_deg"].as_f64().unwrap(),
+            r["to_deg"].as_f64().unwrap(),
+        );
+        assert!(a * b < 0.0 && r["time_s"].is_f64(), "{r}");
+    }
+    // The CSV's guidance columns: the last row's range to go is the miss (the run stops at the
+    // target speed), and the command is a bank angle.
+    let csv = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let (cmd, rtg, xr) = (
+        col("bank_command_deg"),
+        col("range_to_go_km"),
+        col("crossrange_km"),
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(
+        rows.iter()
+            .all(|r| r[cmd].abs() <= 180.0 && r[xr].is_finite())
+    );
+    let last = rows.last().unwrap();
+    assert!((last[rtg] - miss).abs() < 1e-6, "{} vs {miss}", last[rtg]);
+    assert!((rows[0][rtg] - 632.7).abs() < 0.1, "{}", rows[0][rtg]);
+}
+
+#[test]
+fn the_guided_monte_carlo_sets_the_open_loop_runs_beside_its_own() {
+    let dir = tmp("mc");
+    let text = ok(&edla(&[
+        "montecarlo",
+        "--preset",
+        "msl-guided",
+        "--runs",
+        "60",
+        "--compare-open-loop",
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    assert!(
+        text.contains("open loop") && text.contains("smaller in area"),
+        "{text}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let p99 = |doc: &serde_json::Value| {
+        doc["statistics"]["miss_distance_km"]["p99"]
+            .as_f64()
+            .unwrap()
+    };
+    let (guided, open) = (p99(&v), p99(&v["open_loop"]));
+    // The same draws flown without the feedback miss by several times more.
+    assert!(
+        guided < 12.5 && open > 3.0 * guided,
+        "guided {guided}, open loop {open}"
+    );
+    assert!(dir.join("open-loop-runs.csv").exists());
+    let runs = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    assert!(runs.lines().next().unwrap().contains("miss_distance_km"));
+}
+
+#[test]
+fn guidance_errors_are_one_line() {
+    let dir = tmp("mc-fire");
+    let out = edla(&[
+        "montecarlo",
+        "--preset",
+        "fire-ii",
+        "--runs",
+        "2",
+        "--compare-open-loop",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--compare-open-loop") && err.lines().count() == 1,
+        "{err}"
+    );
+    let far = tmp("far.toml");
+    let text =
+        edla_core_preset("msl-guided").replace("longitude_deg = 137.4019", "longitude_deg = 160");
+    std::fs::write(&far, text).unwrap();
+    let out = edla(&["simulate", far.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("target: beyond the reachable footprint"),
+        "{err}"
+    );
+}
+
+fn edla_core_preset(id: &str) -> String {
+    edla::sim::scenario::preset(id).unwrap().toml.to_string()
+}
