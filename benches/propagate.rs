@@ -28,13 +28,18 @@ fn presets(c: &mut Criterion) {
     c.bench_function("delta-v-budget/saturn-v", |b| {
         b.iter(|| black_box(saturn.delta_v_budget()))
     });
-    let text = edla::sim::preset("fire-ii").unwrap().toml;
-    c.bench_function("parse+validate/fire-ii", |b| {
-        b.iter(|| black_box(edla::sim::Scenario::from_toml(black_box(text), None).unwrap()))
-    });
+    // Parsing and validating a file; for msl-guided that includes designing the entry
+    // guidance's reference and its adjoint gains (what the app does on every slider move).
+    for id in ["fire-ii", "msl-guided"] {
+        let text = edla::sim::preset(id).unwrap().toml;
+        c.bench_function(&format!("parse+validate/{id}"), |b| {
+            b.iter(|| black_box(edla::sim::Scenario::from_toml(black_box(text), None).unwrap()))
+        });
+    }
 }
 
-/// 10 000 dispersed FIRE II runs (the default spread) on two threads: the issue's ≤ 1 s target.
+/// 10 000 dispersed FIRE II runs (the default spread) on two threads: the issue's ≤ 1 s target;
+/// 1 000 guided MSL runs.
 fn monte_carlo(c: &mut Criterion) {
     use edla::sim::dispersion::{Dispersions, MonteCarlo};
     let sc = edla::sim::preset("fire-ii").unwrap().scenario();
@@ -45,6 +50,15 @@ fn monte_carlo(c: &mut Criterion) {
     let mut g = c.benchmark_group("montecarlo");
     g.sample_size(10);
     g.bench_function("fire-ii-10000-runs-2-threads", |b| {
+        b.iter(|| black_box(edla::cli::montecarlo::run_parallel(&mc, 2, &cancel, &|| {}).unwrap()))
+    });
+    // The guidance issue's target: 1 000 guided MSL runs (its file's dispersions) in ≤ 10 s on
+    // two cores.
+    let sc = edla::sim::preset("msl-guided").unwrap().scenario();
+    let mut d = sc.dispersions.clone().unwrap();
+    d.runs = 1_000;
+    let mc = MonteCarlo::new(&sc, d);
+    g.bench_function("msl-guided-1000-runs-2-threads", |b| {
         b.iter(|| black_box(edla::cli::montecarlo::run_parallel(&mc, 2, &cancel, &|| {}).unwrap()))
     });
     g.finish();

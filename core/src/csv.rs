@@ -70,14 +70,12 @@ impl Trajectory {
             for v in self.nondimensional(s).values() {
                 let _ = write!(out, ",{v:e}");
             }
-            if let Some(t) = &target {
-                let b = t.bearing(s.lat_rad, s.lon_rad, s.heading_rad);
-                let r = self.world.planet.radius_m;
+            if target.is_some() {
                 let _ = write!(
                     out,
                     ",{},{}",
-                    m_to_km(b.range_rad * r),
-                    m_to_km(b.crossrange_rad * r)
+                    m_to_km(s.range_to_go_m),
+                    m_to_km(s.crossrange_m)
                 );
             }
             out.push('\n');

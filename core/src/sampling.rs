@@ -48,6 +48,10 @@ pub(crate) fn sample_of(
     };
     let c = &o.conditions;
     let rad = world.radiative_heat_flux_w_m2(c.air.density_kg_m3, s.speed_m_s);
+    let bearing = world
+        .target
+        .filter(|_| !f.is_flat())
+        .map(|t| t.bearing(s.lat_rad, s.lon_rad, s.heading_rad));
     let terms = term_magnitudes(world, o, (sg, cg), (sp, cp), cs);
     Sample {
         t_s: o.t_s,
@@ -92,6 +96,8 @@ pub(crate) fn sample_of(
         } else {
             c.bank_rad
         },
+        range_to_go_m: bearing.map_or(0.0, |b| b.range_rad * big_r),
+        crossrange_m: bearing.map_or(0.0, |b| b.crossrange_rad * big_r),
         terms,
     }
 }

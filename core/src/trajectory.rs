@@ -97,6 +97,11 @@ pub struct Sample {
     /// Bank angle commanded by the entry guidance at its last cycle (rad); the bank flown
     /// without one.
     pub bank_command_rad: f64,
+    /// Great-circle distance to the `[target]` (m; 0 without one).
+    pub range_to_go_m: f64,
+    /// The target's distance from the velocity's great circle (m, positive with the target to
+    /// the right; 0 without one).
+    pub crossrange_m: f64,
     /// The size of each acceleration term of the full equations of motion here (m/s²).
     pub terms: TermMagnitudes,
 }

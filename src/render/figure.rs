@@ -159,6 +159,7 @@ impl Figure {
             .unwrap_or_else(|| PlotKind::log_time_for(traj));
         let mut events = descent_event_lines(traj, lang);
         events.extend(super::ascent_view::ascent_event_lines(traj, lang));
+        events.extend(super::guidance_view::guidance_event_lines(traj, lang));
         let budget = traj.delta_v_budget();
         let descent = (!traj.world.descent.is_empty()).then(|| traj.descent_report());
         // The legend goes on the first plot with curves and room for it (an ascent's mass plot,
@@ -234,6 +235,14 @@ impl Figure {
                     super::ascent_view::ascent_series(kind, &current, theme.theory, lang)
                 {
                     plot_curves.insert(1, extra);
+                }
+                if let Some(extra) =
+                    super::guidance_view::guidance_series(kind, traj, &current, theme.theory, lang)
+                {
+                    plot_curves.insert(1, extra);
+                }
+                if let Some(line) = super::guidance_view::guidance_note(kind, traj, lang) {
+                    note = Some(note.map_or(line.clone(), |n| format!("{n} · {line}")));
                 }
                 if kind == PlotKind::HeatFlux && s.peak_heat_flux_dkr.value > 0.0 {
                     let mut dkr = current.clone();

@@ -314,5 +314,6 @@ pub fn marker_color(theme: &Theme, kind: MarkerKind) -> Color32 {
         MarkerKind::Current => theme.current,
         MarkerKind::Phase => theme.text,
         MarkerKind::Descent => theme.curves[4],
+        MarkerKind::Target => theme.curves[0],
     }
 }

@@ -14,6 +14,7 @@ pub mod globe;
 mod globe_gpu;
 mod globe_ui;
 pub mod gpu;
+pub mod guidance_view;
 pub mod imagery;
 pub mod land;
 pub mod montecarlo_view;

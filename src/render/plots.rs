@@ -57,6 +57,10 @@ pub enum Series {
     InertialSpeed,
     /// The flight-path angle (deg) against time (beside the thrust pitch).
     FlightPath,
+    /// The entry guidance's bank command (deg) against time (beside the bank flown).
+    BankCommand,
+    /// The target's crossrange (km) against time (beside the range to go).
+    Crossrange,
 }
 
 impl Curve {
@@ -112,6 +116,8 @@ impl Curve {
                 Series::DetraKempRiddell => Some([x(s.t_s), w_m2_to_w_cm2(s.heat_flux_dkr_w_m2)]),
                 Series::InertialSpeed => Some([x(s.t_s), m_to_km(s.inertial_speed_m_s)]),
                 Series::FlightPath => Some([x(s.t_s), rad_to_deg(s.flight_path_rad)]),
+                Series::BankCommand => Some([x(s.t_s), rad_to_deg(s.bank_command_rad)]),
+                Series::Crossrange => Some([x(s.t_s), m_to_km(s.crossrange_m)]),
                 Series::Quantity => kind.point_on(s, nd, self.start_speed_m_s, log_time),
             })
     }
@@ -190,6 +196,10 @@ pub enum PlotKind {
     Pitch,
     /// The Δv budget as a waterfall: ideal, each loss, achieved (km/s).
     DeltaVBudget,
+    /// Bank angle flown and commanded (deg) against time (s), with the reversals.
+    Bank,
+    /// Range to go to the target and its crossrange (km) against time (s).
+    RangeToGo,
     /// Monte Carlo: the end points in the local tangent plane (km) with the 3σ ellipse.
     McFootprint,
     /// Monte Carlo: histogram of the peak deceleration (g).
@@ -240,10 +250,21 @@ impl PlotKind {
         Self::DeltaVBudget,
     ];
 
-    /// The default plots of a run: the entry's four, a descent's, or an ascent's.
+    /// The defaults of a guided entry: the path, the loads, the bank and the range to go.
+    pub const GUIDED: [PlotKind; 4] = [
+        Self::AltitudeSpeed,
+        Self::Deceleration,
+        Self::Bank,
+        Self::RangeToGo,
+    ];
+
+    /// The default plots of a run: the entry's four, a guided entry's, a descent's, or an
+    /// ascent's.
     pub fn defaults_for(traj: &Trajectory) -> Vec<PlotKind> {
         let d = &traj.world.descent;
-        if traj.world.ascent.is_some() {
+        if traj.world.entry_guidance.is_some() {
+            Self::GUIDED.to_vec()
+        } else if traj.world.ascent.is_some() {
             Self::ASCENT.to_vec()
         } else if d.engine.is_some() && d.parachutes.is_empty() {
             Self::POWERED.to_vec()
@@ -264,7 +285,7 @@ impl PlotKind {
     }
 
     /// Every plot, in menu order.
-    pub const ALL: [PlotKind; 21] = [
+    pub const ALL: [PlotKind; 23] = [
         Self::AltitudeSpeed,
         Self::Deceleration,
         Self::HeatFlux,
@@ -286,6 +307,8 @@ impl PlotKind {
         Self::Mass,
         Self::Pitch,
         Self::DeltaVBudget,
+        Self::Bank,
+        Self::RangeToGo,
     ];
 
     /// Identifier (`edla render --plots`, URL `plots=`).
@@ -312,6 +335,8 @@ impl PlotKind {
             Self::Mass => "mass",
             Self::Pitch => "pitch",
             Self::DeltaVBudget => "delta-v",
+            Self::Bank => "bank",
+            Self::RangeToGo => "range-to-go",
             Self::McFootprint => "footprint",
             Self::McPeakG => "peak-g-histogram",
             Self::McHeatLoad => "heat-load-histogram",
@@ -453,6 +478,8 @@ impl PlotKind {
             Self::Acceleration => [s.t_s, s.deceleration_g],
             Self::Mass => [s.t_s, s.mass_kg / 1000.0],
             Self::Pitch => [s.t_s, rad_to_deg(s.pitch_rad)],
+            Self::Bank => [s.t_s, rad_to_deg(s.bank_rad)],
+            Self::RangeToGo => [s.t_s, m_to_km(s.range_to_go_m)],
             Self::DeltaVBudget
             | Self::McFootprint
             | Self::McPeakG

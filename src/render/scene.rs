@@ -40,6 +40,8 @@ pub enum MarkerKind {
     /// An event of the descent (parachute, jettison, ignition, gate); labelled where there is
     /// room.
     Descent,
+    /// The `[target]` a guided entry aims at, on the ground.
+    Target,
 }
 
 /// The globe's content for one trajectory.
@@ -176,6 +178,24 @@ impl GlobeScene {
         let even = traj.resample_positions(POLYLINE_POINTS);
         let orbit = orbit_ring(traj, k);
         let sm = &traj.summary;
+        let target_marker = traj
+            .world
+            .target
+            .filter(|_| traj.world.model != crate::sim::world::PlanetModel::Flat)
+            .map(|t| {
+                let miss = traj.guidance_report().map_or(String::new(), |g| {
+                    format!(" · {:.2} km", crate::sim::units::m_to_km(g.miss_distance_m))
+                });
+                Marker {
+                    label: format!("{}{miss}", tr(lang, "figure.globe.target")),
+                    position: lat_lon_to_world(
+                        t.lat_rad as f32,
+                        t.lon_rad as f32,
+                        GROUND_TRACK_RHO,
+                    ),
+                    kind: MarkerKind::Target,
+                }
+            });
         let mut markers = Vec::new();
         let mut mark = |label: String, t_s: f64, kind: MarkerKind| {
             if let Some(s) = traj.position_at(t_s) {
@@ -272,6 +292,7 @@ impl GlobeScene {
             };
             mark(label, e.t_s, MarkerKind::Descent);
         }
+        markers.extend(target_marker);
 
         let mut scene = Self {
             tint_rgb: planet.tint_rgb,

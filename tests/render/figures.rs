@@ -58,6 +58,17 @@ fn snapshot_globe_from_two_camera_angles() {
     assert_snapshot("apollo-skip-globe-africa", &render(&g, &fig, 4));
 }
 
+/// A guided entry's figure: the target on the globe with the miss, the bank flown and
+/// commanded with the reversal, the range to go and crossrange, the miss under the title.
+#[test]
+fn snapshot_guided_entry() {
+    let g = gpu();
+    assert_snapshot(
+        "msl-guided-all",
+        &render(&g, &figure("msl-guided", View::All, false), 4),
+    );
+}
+
 #[test]
 fn snapshot_plots_with_model_overlays() {
     let g = gpu();

@@ -11,6 +11,7 @@ use crate::params::{self as P, Param};
 use crate::trajectory::Trajectory;
 use crate::units::{m_to_km, rad_to_deg};
 use crate::vehicle::Bank;
+use crate::world::PlanetModel;
 
 /// The `[guidance] kind`s of an entry vehicle.
 pub const ENTRY_GUIDANCE_KINDS: [&str; 1] = ["msl"];
@@ -47,11 +48,22 @@ impl ScenarioFile {
                 .is_some_and(|k| ENTRY_GUIDANCE_KINDS.contains(&k))
     }
 
-    /// `[target]` in SI, checked (its speed below the start speed `start_speed_km_s`).
-    pub(super) fn target(&self, start_speed_km_s: f64) -> Result<Option<Target>, ScenarioError> {
+    /// `[target]` in SI, checked (its speed below the start speed `start_speed_km_s`; a point
+    /// on a sphere, so not over the flat model).
+    pub(super) fn target(
+        &self,
+        start_speed_km_s: f64,
+        model: PlanetModel,
+    ) -> Result<Option<Target>, ScenarioError> {
         let Some(t) = &self.target else {
             return Ok(None);
         };
+        if model == PlanetModel::Flat {
+            return Err(ScenarioError::new(
+                "target",
+                "a latitude and longitude on the sphere: it needs model = \"rotating\" or \"non-rotating\", not \"flat\"",
+            ));
+        }
         let lat = required("target.latitude_deg", t.latitude_deg, "latitude in degrees")?;
         let lon = required(
             "target.longitude_deg",

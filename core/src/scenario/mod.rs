@@ -146,8 +146,16 @@ impl Scenario {
     }
 
     /// The same scenario flown with another form of the equations (the notes' particular cases).
+    /// Over the flat planet a target's latitude and longitude mean nothing: a guided entry
+    /// flies its nominal's bank open loop there ([`Scenario::open_loop`]), with no target.
     pub fn with_model(&self, model: PlanetModel) -> Scenario {
-        let mut s = self.clone();
+        let mut s = if model == PlanetModel::Flat {
+            let mut s = self.open_loop();
+            s.world.target = None;
+            s
+        } else {
+            self.clone()
+        };
         s.world.model = model;
         s
     }

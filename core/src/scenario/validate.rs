@@ -167,7 +167,7 @@ impl ScenarioFile {
         let stop = self.stop(alt_km, speed_km_s, lands)?;
         let method = self.method()?;
         let mut world = world;
-        world.target = self.target(speed_km_s)?;
+        world.target = self.target(speed_km_s, model)?;
         let mut sc = Scenario {
             name: self.name.clone().unwrap_or_else(|| "unnamed".into()),
             description: self.description.clone().unwrap_or_default(),
