@@ -73,11 +73,13 @@ pub enum EventKind {
     BankReversal,
     /// A cycle of the entry guidance computer (armed, never recorded).
     GuidanceCycle,
+    /// The specific orbital energy fell to the stop energy.
+    EnergyReached,
 }
 
 impl EventKind {
     /// Every kind of event.
-    pub const ALL: [EventKind; 31] = [
+    pub const ALL: [EventKind; 32] = [
         Self::AltitudeReached,
         Self::GroundImpact,
         Self::SpeedReached,
@@ -109,6 +111,7 @@ impl EventKind {
         Self::OrbitInsertion,
         Self::BankReversal,
         Self::GuidanceCycle,
+        Self::EnergyReached,
     ];
 
     /// Machine-readable identifier (as in the JSON).
@@ -145,6 +148,7 @@ impl EventKind {
             Self::OrbitInsertion => "orbit-insertion",
             Self::BankReversal => "bank-reversal",
             Self::GuidanceCycle => "guidance-cycle",
+            Self::EnergyReached => "energy-reached",
         }
     }
 

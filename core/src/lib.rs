@@ -5,6 +5,7 @@
 //! f64 and SI units throughout; no graphics, no I/O, no threads, no clock (it also runs in the
 //! browser as WebAssembly).
 
+pub mod aerocapture;
 pub mod ascent;
 pub mod atmosphere;
 mod breakpoints;

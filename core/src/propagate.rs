@@ -39,6 +39,8 @@ pub struct StopConditions {
     pub quasi_steady_descent: bool,
     /// A launch vehicle's end: at orbit insertion or at the apogee.
     pub at: Option<StopAt>,
+    /// Stop when the specific orbital energy v_i²/2 − μ/r falls to this value (J/kg).
+    pub energy_j_kg: Option<f64>,
 }
 
 /// Where an ascent ends (`[stop] at`).

@@ -199,6 +199,9 @@ pub enum StopReason {
     OrbitNotReached,
     /// The highest point of the flight (`[stop] at = "apogee"`).
     Apogee,
+    /// The specific orbital energy fell to the stop energy (an aerocapture pass that can no
+    /// longer leave with an apoapsis above its target).
+    EnergyReached,
 }
 
 impl StopReason {
@@ -217,6 +220,7 @@ impl StopReason {
             Self::OrbitInsertion => "orbit-insertion",
             Self::OrbitNotReached => "orbit-not-reached",
             Self::Apogee => "apogee",
+            Self::EnergyReached => "energy-reached",
         }
     }
 

@@ -15,6 +15,7 @@ use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
 
 mod ascent_summary;
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+mod corridor;
 mod figures;
 mod guidance_summary;
 #[cfg(not(target_arch = "wasm32"))]
@@ -52,6 +53,9 @@ pub enum Command {
     /// Solve the optimal staging of a multistage rocket (Lagrange multiplier): per-stage mass
     /// ratios and masses for a Δv and a payload.
     Staging(staging::StagingArgs),
+    /// The aerocapture corridor to a target apoapsis: the overshoot and undershoot limits of
+    /// the entry flight-path angle, by bisection to 1e-6°.
+    Corridor(corridor::CorridorArgs),
     /// Fly a scenario many times with its inputs dispersed (`[dispersions]`, or a default
     /// spread): statistics of the outcomes, the landing footprint, the per-run table.
     #[cfg(not(target_arch = "wasm32"))]
@@ -166,6 +170,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
         Command::Theory(a) => theory::run_theory(&a),
         Command::Compare(a) => theory::run_compare(&a),
         Command::Staging(a) => staging::run(&a),
+        Command::Corridor(a) => corridor::run(&a),
         #[cfg(not(target_arch = "wasm32"))]
         Command::Montecarlo(a) => montecarlo::run(&a),
         Command::Simulate(a) => {

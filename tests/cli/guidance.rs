@@ -148,3 +148,66 @@ fn guidance_errors_are_one_line() {
 fn edla_core_preset(id: &str) -> String {
     edla::sim::scenario::preset(id).unwrap().toml.to_string()
 }
+
+#[test]
+fn corridor_writes_both_limits_and_refuses_what_it_cannot_search() {
+    let json = tmp("corridor.json");
+    let text = ok(&edla(&[
+        "corridor",
+        "scenarios/aerocapture/mars.toml",
+        "--apoapsis-km",
+        "2000",
+        "--json",
+        json.to_str().unwrap(),
+    ]));
+    assert!(
+        text.contains("overshoot") && text.contains("corridor width"),
+        "{text}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (o, u, w) = (
+        v["overshoot_flight_path_deg"].as_f64().unwrap(),
+        v["undershoot_flight_path_deg"].as_f64().unwrap(),
+        v["width_deg"].as_f64().unwrap(),
+    );
+    assert!(o > u && (w - (o - u)).abs() < 1e-12, "{o} {u} {w}");
+    for limit in ["overshoot", "undershoot"] {
+        for k in [
+            "peak_deceleration_g",
+            "peak_heat_flux_w_cm2",
+            "heat_load_j_cm2",
+        ] {
+            assert!(v[limit][k].as_f64().unwrap() > 0.0, "{limit}.{k}");
+        }
+        assert_eq!(v[limit]["exit"]["captured"], true);
+        let apo = v[limit]["exit"]["apoapsis_km"].as_f64().unwrap();
+        assert!((apo - 2000.0).abs() < 1.0, "{limit}: {apo}");
+    }
+    // What it cannot search, in one line each.
+    for (args, says) in [
+        (vec!["--bracket-deg", "-8,-2"], "holds no overshoot limit"),
+        (vec!["--bracket-deg", "-2,-8"], "steep < shallow"),
+        (vec!["--beta-ratio", "3"], "applies to --drag-modulation"),
+        (vec!["--drag-modulation"], "needs --beta-ratio"),
+        (vec!["--drag-modulation", "--beta-ratio", "0.5"], "(1, 100]"),
+    ] {
+        let mut all = vec![
+            "corridor",
+            "scenarios/aerocapture/mars.toml",
+            "--apoapsis-km",
+            "2000",
+        ];
+        all.extend(args);
+        let out = edla(&all);
+        assert!(!out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(says) && err.lines().count() == 1,
+            "{all:?}: {err}"
+        );
+    }
+    let out = edla(&["corridor", "--preset", "fire-ii", "--apoapsis-km", "2000"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no lift to modulate"), "{err}");
+}

@@ -235,6 +235,7 @@ impl ScenarioFile {
                 .as_ref()
                 .and_then(|i| i.terminal_descent)
                 .unwrap_or(true),
+            energy_j_kg: None,
             at: match s.at.as_deref() {
                 None => None,
                 Some(a) => Some(match choice("stop.at", a, &["orbit", "apogee"])? {

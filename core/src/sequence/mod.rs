@@ -216,6 +216,12 @@ pub(crate) fn fixed_specs(
                 .with(Action::Stop(|| StopReason::AltitudeReached)),
         );
     }
+    if let Some(e) = stop.energy_j_kg {
+        specs.push(
+            EventSpec::new(EventKind::EnergyReached, Quantity::OrbitalEnergy, e, Down)
+                .with(Action::Stop(|| StopReason::EnergyReached)),
+        );
+    }
     if let Some(v) = stop.speed_m_s {
         specs.push(
             EventSpec::new(EventKind::SpeedReached, Quantity::Speed, v, Down)

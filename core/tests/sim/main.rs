@@ -3,6 +3,7 @@
 //! formulations, and the trajectories of record. `cargo test -p edla-core` builds them with no
 //! graphics crate.
 
+mod aerocapture;
 mod allen_eggers;
 mod ascent;
 mod ascent_guidance;

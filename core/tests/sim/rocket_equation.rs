@@ -20,6 +20,7 @@ fn at_time(time_s: f64) -> StopConditions {
         lands: false,
         quasi_steady_descent: false,
         at: None,
+        energy_j_kg: None,
     }
 }
 

@@ -1,0 +1,13 @@
+//! Aerocapture: one pass through the atmosphere that turns a hyperbolic arrival into an orbit.
+//! [`corridor`] finds the band of entry flight-path angles inside which a vehicle can capture
+//! to a target apoapsis (the theoretical corridor of Lu, Cerimele, Tigges & Matz and of AMAT,
+//! Girija et al. 2020): the overshoot limit (the shallowest angle from which full lift down
+//! still pulls the apoapsis down to the target) and the undershoot limit (the steepest from
+//! which full lift up still leaves the apoapsis at the target); with drag modulation, the pass
+//! at the ballistic coefficient β and at β × R.
+
+mod corridor;
+
+pub use corridor::{
+    Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, Pass, corridor, fly_pass,
+};
