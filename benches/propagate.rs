@@ -64,5 +64,33 @@ fn monte_carlo(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, presets, monte_carlo);
+/// The aerocapture corridors of `scenarios/aerocapture/` (the target: ≤ 0.15 s each).
+fn corridors(c: &mut Criterion) {
+    use edla::sim::aerocapture::{CorridorMode, corridor};
+    let mut g = c.benchmark_group("corridor");
+    g.sample_size(20);
+    for (name, text, apo_m, bracket_deg) in [
+        (
+            "mars",
+            include_str!("../scenarios/aerocapture/mars.toml"),
+            2.0e6,
+            (-30.0f64, -2.0f64),
+        ),
+        (
+            "titan",
+            include_str!("../scenarios/aerocapture/titan.toml"),
+            1.7e6,
+            (-50.0, -20.0),
+        ),
+    ] {
+        let sc = edla::sim::Scenario::from_toml(text, None).unwrap();
+        let bracket = (bracket_deg.0.to_radians(), bracket_deg.1.to_radians());
+        g.bench_function(name, |b| {
+            b.iter(|| black_box(corridor(&sc, apo_m, bracket, CorridorMode::Lift).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, presets, monte_carlo, corridors);
 criterion_main!(benches);

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use super::checks::{choice, ranged, required};
 use super::{Scenario, ScenarioError, ScenarioFile};
-use crate::guidance::entry::{EntryGuidance, EntryLaw, Reference, Target, Unreachable};
+use crate::guidance::entry::{Aim, EntryGuidance, EntryLaw, Reference, Target, Unreachable};
 use crate::math::DetMath;
 use crate::params::{self as P, Param};
 use crate::trajectory::Trajectory;
@@ -199,15 +199,18 @@ impl ScenarioFile {
             g.heading_alignment_speed_km_s,
             DEFAULT_HEADING_ALIGNMENT_SPEED_KM_S,
         )?;
-        let design = |final_cos_bank: f64| {
+        let design = |final_cos_bank: f64, hint: Option<f64>| {
             Reference::design(
                 &sc.world,
                 &sc.start,
                 &sc.stop,
                 sc.method,
-                &target,
-                target_speed_m_s,
-                (heading_alignment_speed_m_s, final_cos_bank),
+                &Aim {
+                    target,
+                    target_speed_m_s,
+                    final_leg: (heading_alignment_speed_m_s, final_cos_bank),
+                    hint,
+                },
             )
             .map_err(|u| unreachable_error(&u))
         };
@@ -247,7 +250,7 @@ impl ScenarioFile {
             corridor_rad: (corridor.0 / r, corridor.1 / r),
             start_speed_m_s: sc.start.speed_m_s,
             max_deceleration_m_s2,
-            reference: design(1.0)?,
+            reference: design(1.0, None)?,
         };
         // The heading alignment turns the lift sideways, so it flies less range than lift up:
         // the reference's last leg flies the nominal guided flight's mean cos σ there (one
@@ -258,7 +261,8 @@ impl ScenarioFile {
             install(&mut nominal, guidance.clone());
             let c = mean_cos_bank_below(&nominal.run(), heading_alignment_speed_m_s);
             if let Some(c) = c.filter(|c| *c < 1.0) {
-                guidance.reference = design(c)?;
+                let hint = guidance.reference.bank_rad.dcos();
+                guidance.reference = design(c, Some(hint))?;
             }
         }
         Ok(Some(guidance))

@@ -66,7 +66,10 @@ fn the_titan_corridor_is_amats_and_each_limit_is_where_the_apoapsis_crosses() {
         (c.overshoot.flight_path_rad, -35.226998925209045),
         (c.undershoot.flight_path_rad, -38.57078284025192),
     ] {
-        assert!((got.to_degrees() - amat).abs() < AMAT_TOLERANCE_DEG, "{got} vs {amat}");
+        assert!(
+            (got.to_degrees() - amat).abs() < AMAT_TOLERANCE_DEG,
+            "{got} vs {amat}"
+        );
     }
     for (limit, bank) in [(&c.overshoot, std::f64::consts::PI), (&c.undershoot, 0.0)] {
         let mut pass = sc.clone();

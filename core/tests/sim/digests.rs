@@ -18,7 +18,7 @@ const DIGESTS: [(&str, &str); 19] = [
     ("hayabusa", "3c493e3d795d0845-96"),
     ("msl", "2d91d416db76c832-77"),
     // New with the guidance issue (#25): MSL flown by its entry guidance.
-    ("msl-guided", "f91e5bb24ed4a0b2-683"),
+    ("msl-guided", "2f0571b03220b52d-683"),
     ("pathfinder", "132eb89077375ae4-161"),
     ("apollo-lm", "32d074f4a467470f-104"),
     ("huygens", "9ba17aafd75de626-334"),

@@ -25,7 +25,7 @@ mod report;
 mod slew;
 mod target;
 
-pub use reference::{Reference, ReferenceRow, Unreachable};
+pub use reference::{Aim, HINT_HALF_WIDTH, Reference, ReferenceRow, Unreachable};
 pub use report::{GuidanceReport, Reversal};
 pub use slew::BankSlew;
 pub use target::{Bearing, Target, azimuth_rad, central_angle_rad, wrap_pi};

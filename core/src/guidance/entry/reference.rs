@@ -63,6 +63,21 @@ pub struct Reference {
     pub rows: Vec<ReferenceRow>,
 }
 
+/// What a reference aims at, and how it flies its last leg.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aim {
+    /// The target point.
+    pub target: Target,
+    /// The speed at which it is to be reached (m/s).
+    pub target_speed_m_s: f64,
+    /// Below `final_leg.0` (m/s, the heading alignment) the reference flies the vertical L/D
+    /// (L/D) × `final_leg.1` (the heading alignment's mean cos σ).
+    pub final_leg: (f64, f64),
+    /// A cos σ_ref near the answer (a previous design's), tried first as a bracket of
+    /// ±[`HINT_HALF_WIDTH`].
+    pub hint: Option<f64>,
+}
+
 /// Why no reference reaches the target.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Unreachable {
@@ -104,19 +119,21 @@ impl Reference {
         }
     }
 
-    /// Designs the reference of `world` from `start` to `target` at `target_speed_m_s`,
-    /// flown with `method` and the scenario's other stops; below `final_leg.0` (m/s, the
-    /// heading alignment) the reference flies the vertical L/D (L/D) × `final_leg.1` (the
-    /// heading alignment's mean cos σ).
+    /// Designs the reference of `world` from `start` to `aim`, flown with `method` and the
+    /// scenario's other stops.
     pub fn design(
         world: &World,
         start: &SphericalState,
         stop: &StopConditions,
         method: Method,
-        target: &Target,
-        target_speed_m_s: f64,
-        final_leg: (f64, f64),
+        aim: &Aim,
     ) -> Result<Self, Unreachable> {
+        let &Aim {
+            target,
+            target_speed_m_s,
+            final_leg,
+            hint,
+        } = aim;
         let r_planet = world.planet.radius_m;
         let target_range_m = r_planet
             * central_angle_rad(start.lat_rad, start.lon_rad, target.lat_rad, target.lon_rad);
@@ -139,6 +156,20 @@ impl Reference {
                 Ok(r_planet
                     * central_angle_rad(start.lat_rad, start.lon_rad, end.lat_rad, end.lon_rad))
             };
+        let miss = |c: f64| range_of(&fly(c)).map_or(f64::NAN, |r| r - target_range_m);
+        let hinted = hint.and_then(|h| {
+            let (a, b) = (
+                (h - HINT_HALF_WIDTH).max(-1.0),
+                (h + HINT_HALF_WIDTH).min(1.0),
+            );
+            let (ma, mb) = (miss(a), miss(b));
+            (ma.is_finite() && mb.is_finite() && ma * mb <= 0.0)
+                .then(|| find_root(miss, a, b, COS_BANK_TOLERANCE))
+                .flatten()
+        });
+        if let Some(c) = hinted {
+            return Ok(Self::of_flight(world, &fly(c), c, target_range_m, range_of));
+        }
         let up = range_of(&fly(1.0));
         // The lower end of the bracket: the first bank from full lift down (cos σ = −1, in
         // steps of 0.25) that slows to the target speed before the ground (a steep lift-down
@@ -163,17 +194,33 @@ impl Reference {
             return Err(unreachable());
         }
         // Range against cos σ, monotonic: more lift up flies further.
-        let miss = |c: f64| range_of(&fly(c)).map_or(f64::NAN, |r| r - target_range_m);
-        let c = find_root(miss, c_short, 1.0, 1e-9).ok_or_else(unreachable)?;
-        let flight = fly(c);
-        Ok(Self {
+        let c = find_root(miss, c_short, 1.0, COS_BANK_TOLERANCE).ok_or_else(unreachable)?;
+        Ok(Self::of_flight(world, &fly(c), c, target_range_m, range_of))
+    }
+
+    /// The reference of the flight `flight` flown at cos σ_ref = `c`.
+    fn of_flight(
+        world: &World,
+        flight: &ReferenceFlight,
+        c: f64,
+        target_range_m: f64,
+        range_of: impl Fn(&ReferenceFlight) -> Result<f64, StopReason>,
+    ) -> Self {
+        Self {
             bank_rad: c.clamp(-1.0, 1.0).dacos(),
             lift_to_drag_vertical: world.vehicle.lift_to_drag * c,
-            range_m: range_of(&flight).unwrap_or(target_range_m),
-            rows: gains(world, &flight),
-        })
+            range_m: range_of(flight).unwrap_or(target_range_m),
+            rows: gains(world, flight),
+        }
     }
 }
+
+/// The reference bank's tolerance in cos σ: 1e-7, a few cm of range at MSL's ~200 km per unit
+/// of cos σ.
+const COS_BANK_TOLERANCE: f64 = 1e-7;
+
+/// The half-width in cos σ of the bracket tried about a hint.
+pub const HINT_HALF_WIDTH: f64 = 0.02;
 
 /// The reference flown in the vertical plane (no bank, no parachutes, no guidance): at the
 /// vertical L/D (L/D) cos σ_ref to the heading alignment's speed, then at the heading
