@@ -51,6 +51,9 @@ pub struct AppState {
     pub scenario: Scenario,
     /// Overlay the other side of gliding against ballistic.
     pub show_glide: bool,
+    /// Fly the entry guidance of a guided preset (`guidance=0`: its nominal's bank, open loop,
+    /// [`crate::sim::Scenario::open_loop`]).
+    pub guidance: bool,
     /// The overlaid runs (model variants, the glide counterpart), when shown.
     pub variants: Vec<(String, Trajectory)>,
     /// The current inputs' validation error, shown inline (the last good run stays drawn).
@@ -132,6 +135,7 @@ impl AppState {
             base_scenario: sc.clone(),
             show_models: true,
             show_glide: false,
+            guidance: true,
             pinned: None,
             current,
             scenario: sc,
@@ -335,13 +339,27 @@ impl AppState {
         self.runs += 1;
         // A new run leaves the Monte Carlo of the old one.
         self.monte_carlo = None;
-        match self.scenario_file().validate(None) {
+        // A guided preset's reference is its flight computer's load: designed once for the
+        // preset, flown whatever the student changes (and nothing is designed per frame).
+        let reference = self
+            .base_scenario
+            .world
+            .entry_guidance
+            .as_ref()
+            .map(|g| g.reference.clone());
+        match self
+            .scenario_file()
+            .validate_with_reference(None, reference.as_ref())
+        {
             Err(e) => {
                 self.error = Some(e.describe_in(self.lang));
                 return;
             }
             Ok(mut sc) => {
                 self.error = None;
+                if !self.guidance {
+                    sc = sc.open_loop();
+                }
                 let file_max_steps = sc.stop.max_steps;
                 sc.stop.max_steps = file_max_steps.min(APP_MAX_STEPS);
                 let coarse = dragging && self.last_update_ms > FRAME_BUDGET_MS && !self.coarse;
@@ -389,6 +407,11 @@ impl AppState {
         if !self.coarse {
             self.last_update_ms = t0.elapsed().as_secs_f64() * 1e3;
         }
+    }
+
+    /// Whether the preset flies a closed-loop entry guidance (the panel offers to turn it off).
+    pub fn has_entry_guidance(&self) -> bool {
+        self.base_scenario.world.entry_guidance.is_some()
     }
 
     /// The plots on screen: the chosen ones, or the run's defaults.

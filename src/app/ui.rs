@@ -335,6 +335,14 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
             trf(l, "panel.error", &[("error", e)]),
         );
     }
+    if st.has_entry_guidance()
+        && ui
+            .checkbox(&mut st.guidance, tr(l, "panel.guidance"))
+            .on_hover_text(tr(l, "panel.guidance_tip"))
+            .changed()
+    {
+        changed = true;
+    }
     ui.add_space(6.0);
     ui.label(RichText::new(tr(l, "panel.compare")).strong());
     if ui

@@ -14,7 +14,7 @@ use crate::sim::scenario::{PRESETS, preset};
 use crate::sim::world::PlanetModel;
 
 /// Keys other than the inputs.
-const OTHER_KEYS: [&str; 18] = [
+const OTHER_KEYS: [&str; 19] = [
     "preset",
     "lang",
     "controls",
@@ -33,6 +33,7 @@ const OTHER_KEYS: [&str; 18] = [
     "camera",
     "colour",
     "exaggeration",
+    "guidance",
 ];
 
 /// Splits `a=1&b=2` (a leading `?` is allowed) into decoded pairs.
@@ -178,7 +179,10 @@ pub fn state_from_query(query: &str) -> AppState {
                 "0" | "false" => s.controls = Some(false),
                 _ => notices.push(bad(&allowed("0, 1"))),
             },
-            "embed" | "models" | "glide" | "theory" => match v.as_str() {
+            "guidance" if !s.has_entry_guidance() => {
+                notices.push(tr(lang, "notice.no_guidance").to_string());
+            }
+            "embed" | "models" | "glide" | "theory" | "guidance" => match v.as_str() {
                 "1" | "true" => set_flag(&mut s, k, true),
                 "0" | "false" => set_flag(&mut s, k, false),
                 _ => notices.push(bad(&allowed("0, 1"))),
@@ -260,6 +264,7 @@ fn set_flag(s: &mut AppState, key: &str, on: bool) {
         "embed" => s.embed = on,
         "theory" => s.theory = on,
         "glide" => s.show_glide = on,
+        "guidance" => s.guidance = on,
         _ => s.show_models = on,
     }
 }
@@ -323,6 +328,9 @@ pub fn query_of(s: &AppState) -> String {
     }
     if s.show_glide {
         parts.push("glide=1".into());
+    }
+    if !s.guidance && s.has_entry_guidance() {
+        parts.push("guidance=0".into());
     }
     if let Some(r) = &s.monte_carlo {
         parts.push(format!("mc={}", r.mc.dispersions.runs));

@@ -196,3 +196,35 @@ fn the_trajectory_colour_and_exaggeration_are_in_the_address() {
             .any(|n| n.contains("exaggeration") && n.contains("1 to 1000"))
     );
 }
+
+/// A guided preset's entry guidance on and off: `guidance=0` flies the nominal's bank open loop
+/// (the same trajectory to the integrator's tolerance, no guidance computer), the link keeps
+/// it, and a preset without guidance says the key does not apply. Moving the bank slider of a
+/// guided preset flies that bank open loop.
+#[test]
+fn the_entry_guidance_is_switched_in_the_link() {
+    let on = state_from_query("preset=msl-guided");
+    assert!(on.guidance && on.has_entry_guidance());
+    assert!(on.current.world.entry_guidance.is_some());
+    let miss_on = on.current.guidance_report().unwrap().miss_distance_m;
+    let off = state_from_query("preset=msl-guided&guidance=0");
+    assert!(!off.guidance && off.current.world.entry_guidance.is_none());
+    assert!(query_of(&off).contains("guidance=0"), "{}", query_of(&off));
+    assert!(!query_of(&on).contains("guidance"));
+    // Undispersed, the open loop flies the guided nominal's bank: nearly the same miss (the
+    // schedule is linear between the guided run's samples).
+    let miss_off = off.current.guidance_report().unwrap().miss_distance_m;
+    assert!(
+        (miss_off - miss_on).abs() < 500.0,
+        "{miss_on} vs {miss_off}"
+    );
+    let plain = state_from_query("preset=fire-ii&guidance=0");
+    assert!(
+        plain.notices.iter().any(|n| n.contains("guidance")),
+        "{:?}",
+        plain.notices
+    );
+    let banked = state_from_query("preset=msl-guided&bank_deg=30");
+    assert!(banked.error.is_none(), "{:?}", banked.error);
+    assert!(banked.current.world.entry_guidance.is_none());
+}

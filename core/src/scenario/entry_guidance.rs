@@ -93,10 +93,13 @@ impl ScenarioFile {
     }
 
     /// An entry vehicle's closed-loop guidance for the validated scenario `sc` (its target
-    /// set), with the reference designed from its nominal flight. `None` without one.
+    /// set), with the reference designed from its nominal flight, or `reuse`d (a flight
+    /// computer's load: designed once for the nominal, flown whatever the day brings). `None`
+    /// without one.
     pub(super) fn entry_guidance(
         &self,
         sc: &Scenario,
+        reuse: Option<&Reference>,
     ) -> Result<Option<EntryGuidance>, ScenarioError> {
         if !self.has_entry_guidance() {
             return Ok(None);
@@ -250,8 +253,14 @@ impl ScenarioFile {
             corridor_rad: (corridor.0 / r, corridor.1 / r),
             start_speed_m_s: sc.start.speed_m_s,
             max_deceleration_m_s2,
-            reference: design(1.0, None)?,
+            reference: match reuse {
+                Some(r) => r.clone(),
+                None => design(1.0, None)?,
+            },
         };
+        if reuse.is_some() {
+            return Ok(Some(guidance));
+        }
         // The heading alignment turns the lift sideways, so it flies less range than lift up:
         // the reference's last leg flies the nominal guided flight's mean cos σ there (one
         // iteration: the nominal flown with the first reference, its heading alignment's

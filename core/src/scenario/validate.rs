@@ -15,6 +15,18 @@ use crate::world::{PlanetModel, World};
 impl ScenarioFile {
     /// Validates the file into a [`Scenario`].
     pub fn validate(&self, read_file: Option<FileReader<'_>>) -> Result<Scenario, ScenarioError> {
+        self.validate_with_reference(read_file, None)
+    }
+
+    /// [`Self::validate`], an entry guidance flying `reference` instead of one designed from
+    /// this file's nominal flight (the app keeps its preset's while the sliders move: the
+    /// flight computer's load stays what it was designed for, and nothing is designed per
+    /// frame).
+    pub fn validate_with_reference(
+        &self,
+        read_file: Option<FileReader<'_>>,
+        reference: Option<&crate::guidance::entry::Reference>,
+    ) -> Result<Scenario, ScenarioError> {
         let planet_id = self.planet.as_deref().unwrap_or("earth");
         let planet: &Planet = planet::by_id(planet_id).ok_or_else(|| {
             ScenarioError::new(
@@ -178,7 +190,7 @@ impl ScenarioFile {
             method,
             dispersions: self.dispersions()?,
         };
-        if let Some(g) = self.entry_guidance(&sc)? {
+        if let Some(g) = self.entry_guidance(&sc, reference)? {
             super::entry_guidance::install(&mut sc, g);
         }
         Ok(sc)
