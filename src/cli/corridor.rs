@@ -41,6 +41,12 @@ pub struct CorridorArgs {
     /// Write the corridor as JSON to this file.
     #[arg(long, value_name = "OUT")]
     pub json: Option<PathBuf>,
+    /// Draw the corridor's figure into this PNG (1600×900): the exit apoapsis and peak g
+    /// against the entry angle for both limits' configurations, the corridor shaded, and the
+    /// two limit passes.
+    #[cfg(feature = "render")]
+    #[arg(long, value_name = "PNG")]
+    pub png: Option<PathBuf>,
 }
 
 /// The largest target apoapsis (km): beyond it the capture is an escape in all but name.
@@ -125,7 +131,40 @@ pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
             &serde_json::to_string_pretty(&doc).unwrap_or_default(),
         )?;
     }
-    Ok(corridor_text(&sc.name, &c, solve_s, a.json.as_ref()))
+    #[allow(unused_mut)]
+    let mut text = corridor_text(&sc.name, &c, solve_s, a.json.as_ref());
+    #[cfg(feature = "render")]
+    if let Some(p) = &a.png {
+        corridor_png(&sc, &c, (deg_to_rad(steep), deg_to_rad(shallow)), p)?;
+        let _ = writeln!(text, "wrote {}", p.display());
+    }
+    Ok(text)
+}
+
+/// The corridor's figure, 1600×900, offscreen.
+#[cfg(feature = "render")]
+fn corridor_png(
+    sc: &crate::sim::Scenario,
+    c: &Corridor,
+    bracket_rad: (f64, f64),
+    path: &std::path::Path,
+) -> Result<(), CliError> {
+    use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind};
+    let fig = Figure::corridor(
+        sc,
+        c,
+        bracket_rad,
+        Theme::new(ThemeKind::Light),
+        crate::i18n::Lang::En,
+    );
+    let gpu = Gpu::headless().map_err(|e| CliError(format!("--png: {e}")))?;
+    let mut r =
+        OffscreenRenderer::new(&gpu, 1600, 900, 4).map_err(|e| CliError(format!("--png: {e}")))?;
+    let img = r
+        .render(&gpu, &fig)
+        .map_err(|e| CliError(format!("--png: {e}")))?;
+    img.save_png(path)
+        .map_err(|e| CliError(format!("--png: {e}")))
 }
 
 /// An exit apoapsis in words: its altitude, or that it escapes or never leaves.

@@ -283,6 +283,7 @@ impl Figure {
                     log_time,
                     budget: (kind == PlotKind::DeltaVBudget).then_some(budget).flatten(),
                     mc: None,
+                    corridor: None,
                     points_cache: Default::default(),
                 }
             })

@@ -7,6 +7,7 @@ pub mod ascent_view;
 pub mod camera;
 pub mod camera_control;
 mod coastlines;
+pub mod corridor_view;
 pub mod descent_view;
 pub mod error;
 pub mod figure;

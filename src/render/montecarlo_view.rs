@@ -267,6 +267,7 @@ impl Figure {
                 log_time: false,
                 budget: None,
                 mc: Some(data),
+                corridor: None,
                 points_cache: Default::default(),
             };
         let stat_note = |v: &[f64], unit: &str| {

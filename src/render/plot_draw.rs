@@ -78,6 +78,12 @@ pub fn show_plot(
                     .include_y(-0.5)
                     .include_y(super::waterfall::BARS as f64 - 0.5);
             }
+        } else if let Some(d) = &spec.corridor {
+            plot = plot
+                .include_y(d.y_range.0)
+                .include_y(d.y_range.1)
+                .include_x(d.x_range.0)
+                .include_x(d.x_range.1);
         } else if spec.mc.is_some() {
             if spec.kind == PlotKind::McFootprint {
                 plot = plot.data_aspect(1.0);
@@ -158,7 +164,11 @@ pub fn show_plot(
         if spec.legend {
             let mut corner = spec.kind.legend_corner();
             let mut in_plot = true;
-            if spec.mc.is_none() && spec.kind != PlotKind::DeltaVBudget && x_range.0 < x_range.1 {
+            if spec.mc.is_none()
+                && spec.corridor.is_none()
+                && spec.kind != PlotKind::DeltaVBudget
+                && x_range.0 < x_range.1
+            {
                 // The legend's box: one row per named curve (egui_plot's legend frame).
                 let mut named: Vec<(String, egui::Color32)> = Vec::new();
                 for (i, c) in spec.curves.iter().enumerate() {
@@ -233,6 +243,10 @@ pub fn show_plot(
                 }
                 if let Some(d) = &spec.mc {
                     super::montecarlo_view::draw_mc(p, spec.kind, d, theme, spec.lang);
+                    return;
+                }
+                if let Some(d) = &spec.corridor {
+                    super::corridor_view::draw_corridor(p, d, theme, spec.lang);
                     return;
                 }
                 draw_bands(p, spec, theme, y_range);

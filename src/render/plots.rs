@@ -208,6 +208,10 @@ pub enum PlotKind {
     McHeatLoad,
     /// Monte Carlo: the peak deceleration against the dispersed input it follows most.
     McScatter,
+    /// Aerocapture corridor: the exit apoapsis (km) against the entry flight-path angle (deg).
+    CorridorApoapsis,
+    /// Aerocapture corridor: the peak deceleration (g) against the entry flight-path angle.
+    CorridorPeakG,
 }
 
 /// At most this many plots in a figure.
@@ -341,6 +345,8 @@ impl PlotKind {
             Self::McPeakG => "peak-g-histogram",
             Self::McHeatLoad => "heat-load-histogram",
             Self::McScatter => "scatter",
+            Self::CorridorApoapsis => "corridor-apoapsis",
+            Self::CorridorPeakG => "corridor-peak-g",
         }
     }
 
@@ -437,6 +443,8 @@ impl PlotKind {
                 | Self::McPeakG
                 | Self::McHeatLoad
                 | Self::McScatter
+                | Self::CorridorApoapsis
+                | Self::CorridorPeakG
         )
     }
 
@@ -484,7 +492,9 @@ impl PlotKind {
             | Self::McFootprint
             | Self::McPeakG
             | Self::McHeatLoad
-            | Self::McScatter => return None,
+            | Self::McScatter
+            | Self::CorridorApoapsis
+            | Self::CorridorPeakG => return None,
         })
     }
 
@@ -541,6 +551,8 @@ pub struct PlotSpec {
     pub budget: Option<DeltaVBudget>,
     /// What a Monte Carlo plot draws.
     pub mc: Option<super::montecarlo_view::McPlotData>,
+    /// What an aerocapture corridor plot draws.
+    pub corridor: Option<super::corridor_view::CorridorPlotData>,
     /// The curves' plotted points, worked out on the first draw and kept for the next frames
     /// (see [`PlotSpec::curve_points`]); empty when the spec is built.
     pub points_cache: OnceLock<Vec<Vec<[f64; 2]>>>,

@@ -151,7 +151,7 @@ fn edla_core_preset(id: &str) -> String {
 
 #[test]
 fn corridor_writes_both_limits_and_refuses_what_it_cannot_search() {
-    let json = tmp("corridor.json");
+    let (json, png) = (tmp("corridor.json"), tmp("corridor.png"));
     let text = ok(&edla(&[
         "corridor",
         "scenarios/aerocapture/mars.toml",
@@ -159,7 +159,17 @@ fn corridor_writes_both_limits_and_refuses_what_it_cannot_search() {
         "2000",
         "--json",
         json.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
     ]));
+    // The figure: a 1600×900 PNG (its signature and IHDR size).
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let (w, h) = (
+        u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+        u32::from_be_bytes(bytes[20..24].try_into().unwrap()),
+    );
+    assert_eq!((w, h), (1600, 900));
     assert!(
         text.contains("overshoot") && text.contains("corridor width"),
         "{text}"

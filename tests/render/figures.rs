@@ -370,3 +370,30 @@ fn trajectory_start_is_drawn_at_the_projected_pixel_of_its_latitude_and_longitud
         );
     }
 }
+
+/// The aerocapture corridor's figure (Mars, 2000 km): its apoapsis curves cross the target
+/// line at the bisected limits, to the sampling's spacing there (0.0075° within 0.15° of a
+/// limit), and the figure itself against its snapshot.
+#[test]
+fn snapshot_aerocapture_corridor() {
+    use edla::i18n::Lang;
+    use edla::sim::aerocapture::{CorridorMode, corridor};
+    let sc =
+        edla::sim::Scenario::from_toml(include_str!("../../scenarios/aerocapture/mars.toml"), None)
+            .unwrap();
+    let bracket = ((-30f64).to_radians(), (-2f64).to_radians());
+    let c = corridor(&sc, 2.0e6, bracket, CorridorMode::Lift).unwrap();
+    let fig = Figure::corridor(&sc, &c, bracket, Theme::new(ThemeKind::Light), Lang::En);
+    let d = fig.plots[0].corridor.as_ref().expect("the apoapsis plot");
+    let crossing = |pts: &[[f64; 2]]| {
+        pts.windows(2).find_map(|w| {
+            let (a, b) = (w[0], w[1]);
+            (a[1].is_finite() && b[1].is_finite() && (a[1] - 2000.0) * (b[1] - 2000.0) <= 0.0)
+                .then(|| a[0] + (2000.0 - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+        })
+    };
+    let up = crossing(&d.series[1].1).expect("lift up crosses the target");
+    assert!((up - d.limits.1).abs() < 0.0075, "{up} vs {}", d.limits.1);
+    assert_eq!(d.target, Some(2000.0));
+    assert_snapshot("mars-corridor", &render(&gpu(), &fig, 4));
+}

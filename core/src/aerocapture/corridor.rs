@@ -110,7 +110,7 @@ pub const TOLERANCE_RAD: f64 = 1e-6 * std::f64::consts::PI / 180.0;
 /// `base` prepared for a corridor pass: no guidance, no target, no parachutes, the bank and the
 /// drag of `mode`'s limit (`overshoot`), stopping at the exit (the skip-out through the entry
 /// interface) or inside.
-fn pass_scenario(base: &Scenario, mode: CorridorMode, overshoot: bool) -> Scenario {
+pub fn pass_scenario(base: &Scenario, mode: CorridorMode, overshoot: bool) -> Scenario {
     let mut sc = base.clone();
     let w = &mut sc.world;
     w.entry_guidance = None;
@@ -153,6 +153,22 @@ fn with_energy_stop(mut sc: Scenario, target_apoapsis_m: f64) -> Scenario {
     let r_t = sc.world.planet.radius_m + target_apoapsis_m;
     sc.stop.energy_j_kg = Some(-sc.world.planet.mu_m3_s2 / r_t);
     sc
+}
+
+/// The passes of `mode`'s overshoot (`overshoot`) or undershoot configuration of `base` at
+/// each entry angle of `angles_rad`, each stopped only once it can no longer leave the
+/// atmosphere (its energy under −μ/r_EI: the major axis 2a below the interface radius): the
+/// curve of exit apoapsis against entry angle that the corridor cuts at its target (the
+/// corridor figure). Also returns each pass's trajectory.
+pub fn sweep(
+    base: &Scenario,
+    mode: CorridorMode,
+    overshoot: bool,
+    angles_rad: &[f64],
+) -> Vec<(Pass, Trajectory)> {
+    let mut sc = pass_scenario(base, mode, overshoot);
+    sc.stop.energy_j_kg = Some(-sc.world.planet.mu_m3_s2 / sc.start.r_m);
+    angles_rad.iter().map(|&g| fly_pass(&sc, g)).collect()
 }
 
 /// Flies `sc` from its start at entry flight-path angle `gamma_rad` and reads the pass.

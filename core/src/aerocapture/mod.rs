@@ -10,4 +10,5 @@ mod corridor;
 
 pub use corridor::{
     Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, Pass, corridor, fly_pass,
+    pass_scenario, sweep,
 };
