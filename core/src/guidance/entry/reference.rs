@@ -215,6 +215,9 @@ impl Reference {
     }
 }
 
+/// The most integration steps of one reference flight (MSL's takes ~150).
+pub const REFERENCE_MAX_STEPS: usize = 20_000;
+
 /// The reference bank's tolerance in cos σ: 1e-7, a few cm of range at MSL's ~200 km per unit
 /// of cos σ.
 const COS_BANK_TOLERANCE: f64 = 1e-7;
@@ -251,6 +254,10 @@ impl ReferenceFlight {
             let mut s = stop.clone();
             s.speed_m_s = Some(to_speed);
             s.lands = false;
+            // A design flies a score of references: each within a bounded number of steps, so
+            // that a file asking for 10⁸ cannot hold the validation (a reference that needs
+            // more is refused, its stop the step limit).
+            s.max_steps = s.max_steps.min(REFERENCE_MAX_STEPS);
             // The second leg starts low: climbing back through its own start is no skip-out.
             s.skip_out &= from == start;
             propagate("reference", &w, from, &s, method)
