@@ -5,7 +5,7 @@
 use crate::words::StopReasonWords;
 use egui::Color32;
 
-use super::plots::{Curve, CurveStyle, PlotKind, PlotMarker, Series};
+use super::plots::{Curve, PlotKind, PlotMarker, Series};
 use super::theme::Theme;
 use crate::i18n::{Lang, model_in, name_in, planet_in, tr, trf};
 use crate::sim::trajectory::{EventKind, Sample, Trajectory};
@@ -142,12 +142,7 @@ pub(crate) fn ascent_series(
         PlotKind::Pitch => ("figure.ascent.flight_path", Series::FlightPath),
         _ => return None,
     };
-    let mut c = current.clone();
-    c.label = tr(lang, label).into();
-    c.series = series;
-    c.style = CurveStyle::Dashed;
-    c.color = Some(color);
-    Some(c)
+    Some(current.companion(tr(lang, label), series, color))
 }
 
 /// The figure's summary line of an ascent, in `lang`.

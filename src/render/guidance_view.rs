@@ -7,7 +7,7 @@ use crate::sim::trajectory::{EventKind, Trajectory};
 use crate::sim::units::m_to_km;
 use egui::Color32;
 
-use super::plots::{Curve, CurveStyle, PlotKind, Series};
+use super::plots::{Curve, PlotKind, Series};
 
 /// The second curve of a guidance plot, drawn for the current run: the bank commanded beside
 /// the bank flown, the crossrange beside the range to go.
@@ -27,12 +27,7 @@ pub(crate) fn guidance_series(
         }
         _ => return None,
     };
-    let mut c = current.clone();
-    c.label = tr(lang, label).into();
-    c.series = series;
-    c.style = CurveStyle::Dashed;
-    c.color = Some(color);
-    Some(c)
+    Some(current.companion(tr(lang, label), series, color))
 }
 
 /// The bank reversals as labelled lines on the time plots: (time s, label).

@@ -79,6 +79,18 @@ impl Curve {
         }
     }
 
+    /// A dashed companion of this curve, drawing `series` from the same samples in `color`
+    /// under `label` (the inertial speed beside the relative one, the bank commanded beside
+    /// the bank flown).
+    pub fn companion(&self, label: &str, series: Series, color: Color32) -> Curve {
+        let mut c = self.clone();
+        c.label = label.into();
+        c.series = series;
+        c.style = CurveStyle::Dashed;
+        c.color = Some(color);
+        c
+    }
+
     /// The plotted points of this curve in a plot of `kind` (edge units; the time axis as
     /// log₁₀ t when `log_time`). Samples whose value cannot be drawn (a zero or a climb on a log
     /// axis) are left out, and where they were a `[NaN, NaN]` point breaks the line ([`GAP`]):

@@ -16,6 +16,23 @@ pub(super) fn ranged(
     crate::params::check_range(key, v, crate::params::Range { lo, lo_open, hi }, unit)
 }
 
+/// A speed `v` (km/s) under `key` that must lie in (0, `start_speed_km_s`]: a stop or target
+/// speed, below the start's.
+pub(super) fn below_start_speed(
+    key: &str,
+    v: f64,
+    start_speed_km_s: f64,
+) -> Result<f64, ScenarioError> {
+    ranged(
+        key,
+        v,
+        0.0,
+        true,
+        start_speed_km_s,
+        "km/s (the start speed is the upper bound)",
+    )
+}
+
 /// The largest scenario file (bytes): 1 MiB. The presets are 1–4 kB; a file over the limit
 /// (a 10 MB import, a table of a million rows) is refused before it is parsed, so it never
 /// takes the memory or the time its parse would.

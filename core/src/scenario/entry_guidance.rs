@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use super::checks::{choice, ranged, required};
+use super::checks::{below_start_speed, choice, required};
 use super::{Scenario, ScenarioError, ScenarioFile};
 use crate::guidance::entry::{Aim, EntryGuidance, EntryLaw, Reference, Target, Unreachable};
 use crate::math::DetMath;
@@ -71,13 +71,10 @@ impl ScenarioFile {
             "longitude in degrees",
         )?;
         let speed_m_s = match t.speed_km_s {
-            Some(v) => Some(P::TARGET_SPEED.conversion.to_si(ranged(
+            Some(v) => Some(P::TARGET_SPEED.conversion.to_si(below_start_speed(
                 P::TARGET_SPEED.key,
                 v,
-                0.0,
-                true,
                 start_speed_km_s,
-                "km/s (the start speed is the upper bound)",
             )?)),
             None => None,
         };

@@ -1,7 +1,7 @@
 //! Validation of a scenario file into a [`Scenario`] in SI units: planet, model, start, stop,
 //! integrator (the atmosphere and vehicle blocks are in `vehicle_and_atmosphere.rs`).
 
-use super::checks::{DEFAULT_RTOL, choice, ranged, required};
+use super::checks::{DEFAULT_RTOL, below_start_speed, choice, ranged, required};
 use super::{FileReader, Scenario, ScenarioError, ScenarioFile, StartFrame};
 use crate::gravity::GravityModel;
 use crate::integrate::Method;
@@ -217,13 +217,10 @@ impl ScenarioFile {
             None => None,
         };
         let speed_m_s = match s.speed_km_s {
-            Some(v) => Some(km_to_m(ranged(
+            Some(v) => Some(km_to_m(below_start_speed(
                 "stop.speed_km_s",
                 v,
-                0.0,
-                true,
                 start_speed_km_s,
-                "km/s (the start speed is the upper bound)",
             )?)),
             None => None,
         };
