@@ -14,8 +14,9 @@ use clap::{Args, Parser, Subcommand};
 use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
 
 mod ascent_summary;
-#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+#[cfg(not(target_arch = "wasm32"))]
 mod corridor;
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
 mod figures;
 mod guidance_summary;
 #[cfg(not(target_arch = "wasm32"))]
@@ -55,6 +56,7 @@ pub enum Command {
     Staging(staging::StagingArgs),
     /// The aerocapture corridor to a target apoapsis: the overshoot and undershoot limits of
     /// the entry flight-path angle, by bisection to 1e-6°.
+    #[cfg(not(target_arch = "wasm32"))]
     Corridor(corridor::CorridorArgs),
     /// Fly a scenario many times with its inputs dispersed (`[dispersions]`, or a default
     /// spread): statistics of the outcomes, the landing footprint, the per-run table.
@@ -170,6 +172,7 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
         Command::Theory(a) => theory::run_theory(&a),
         Command::Compare(a) => theory::run_compare(&a),
         Command::Staging(a) => staging::run(&a),
+        #[cfg(not(target_arch = "wasm32"))]
         Command::Corridor(a) => corridor::run(&a),
         #[cfg(not(target_arch = "wasm32"))]
         Command::Montecarlo(a) => montecarlo::run(&a),
