@@ -395,16 +395,30 @@ impl TheoryReport {
             ));
         }
         let v0c = v0.min(0.999 * g.circular_speed_m_s());
+        let vf = f.speed_m_s;
         // Where the run first slows to the glide's start speed: range, time and heat load are
-        // compared from there, the closed form's start.
-        let (t0c, d0c, q0c) = traj
+        // compared from there, the closed form's start. A run that never gets there (a skip-out
+        // above circular speed) has no glide to compare with.
+        let Some((t0c, d0c, q0c)) = traj
             .samples
             .iter()
             .find(|x| x.speed_m_s <= v0c)
-            .map_or((0.0, 0.0, 0.0), |x| {
-                (x.t_s, x.downrange_m, x.heat_load_j_m2)
-            });
-        let vf = f.speed_m_s;
+            .filter(|_| vf < v0c)
+            .map(|x| (x.t_s, x.downrange_m, x.heat_load_j_m2))
+        else {
+            // What said how the comparison starts below circular speed no longer applies.
+            notes.retain(|n| n.key != "above_circular");
+            return none(
+                Note::new(
+                    "glide_never_starts",
+                    vec![
+                        ("v", format!("{:.3}", m_to_km(vf))),
+                        ("vc", format!("{:.3}", m_to_km(v0c))),
+                    ],
+                ),
+                notes,
+            );
+        };
         let mut rows = Vec::new();
         if let (Some(r), Some(t)) = (g.range_m(v0c, vf), g.time_s(v0c, vf)) {
             rows.push(row("range_km", m_to_km(r), m_to_km(f.downrange_m - d0c)));

@@ -149,3 +149,35 @@ fn a_ballistic_path_turned_by_gravity_gets_no_allen_eggers() {
         assert_eq!(r.regime, "ballistic", "{id}: {:?}", r.notes);
     }
 }
+
+/// A lifting entry that skips out above circular speed never starts the equilibrium glide: no
+/// closed form is offered (its range and time were NaN, its heat load negative), and no row
+/// of the report is anything but finite.
+#[test]
+fn a_skip_out_above_circular_speed_has_no_glide_to_compare() {
+    let text = include_str!("../../../scenarios/msl.toml")
+        .replace("frame = \"inertial\"\n", "")
+        .replace("flight_path_deg = -15.489", "flight_path_deg = -6.6");
+    let t = edla_core::scenario::Scenario::from_toml(&text, None)
+        .unwrap()
+        .run();
+    assert_eq!(t.stop_reason, edla_core::trajectory::StopReason::SkipOut);
+    let r = TheoryReport::of(&t);
+    assert_eq!(r.regime, "none");
+    assert!(
+        r.notes.iter().any(|n| n.key == "glide_never_starts"),
+        "{:?}",
+        r.notes
+    );
+    assert!(
+        !r.notes.iter().any(|n| n.key == "above_circular"),
+        "{:?}",
+        r.notes
+    );
+    for row in &r.rows {
+        assert!(
+            row.closed_form.is_finite() && row.numerical.is_finite(),
+            "{row:?}"
+        );
+    }
+}
