@@ -5,6 +5,7 @@
 use super::descent::{Configuration, EngineStatus};
 use super::dynamics::{Formulation, Observation};
 use super::gravity;
+use super::guidance::entry::central_angle_rad;
 use super::heating::radiative_equilibrium_wall_k;
 use super::state::SphericalState;
 use super::trajectory::{Sample, TermMagnitudes};
@@ -38,12 +39,8 @@ pub(crate) fn sample_of(
         _ => {
             let lon = (s.lon_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                 - std::f64::consts::PI;
-            // Haversine central angle.
-            let dphi = s.lat_rad - start.lat_rad;
-            let dlam = s.lon_rad - start.lon_rad;
-            let a = (dphi / 2.0).dsin().powi(2)
-                + start.lat_rad.dcos() * cp * (dlam / 2.0).dsin().powi(2);
-            (lon, big_r * 2.0 * a.sqrt().min(1.0).dasin())
+            let angle = central_angle_rad(start.lat_rad, start.lon_rad, s.lat_rad, s.lon_rad);
+            (lon, big_r * angle)
         }
     };
     let c = &o.conditions;

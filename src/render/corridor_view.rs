@@ -11,7 +11,7 @@ use super::{Theme, View};
 use crate::i18n::{Lang, tr, trf};
 use crate::sim::aerocapture::{Corridor, CorridorMode, sweep};
 use crate::sim::scenario::Scenario;
-use crate::sim::units::{m_to_km, rad_to_deg};
+use crate::sim::units::{deg_to_rad, m_to_km, rad_to_deg};
 
 /// Entry angles sampled across the bracket for the peak-g curves.
 const SWEEP_POINTS: usize = 41;
@@ -94,7 +94,7 @@ impl Figure {
         // limit: sampled densely there (a window of the corridor and a width either side, at
         // least 0.5°), and over the whole bracket for the peak g.
         let (over_rad, under_rad) = (c.overshoot.flight_path_rad, c.undershoot.flight_path_rad);
-        let margin = c.width_rad().abs().max(0.5f64.to_radians());
+        let margin = c.width_rad().abs().max(deg_to_rad(0.5));
         let window = (
             (under_rad.min(over_rad) - margin).max(steep),
             (under_rad.max(over_rad) + margin).min(shallow),
@@ -109,7 +109,7 @@ impl Figure {
         // And closer still about each limit, where a lift-down pass goes from staying in to
         // escaping within a tenth of a degree.
         for l in [over_rad, under_rad] {
-            let d = 0.15f64.to_radians();
+            let d = deg_to_rad(0.15);
             angles.extend(spread(
                 ((l - d).max(steep), (l + d).min(shallow)),
                 LIMIT_POINTS,

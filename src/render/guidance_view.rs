@@ -4,7 +4,7 @@
 
 use crate::i18n::{Lang, tr, trf};
 use crate::sim::trajectory::{EventKind, Trajectory};
-use crate::sim::units::m_to_km;
+use crate::sim::units::{m_to_km, rad_to_deg};
 use egui::Color32;
 
 use super::plots::{Curve, PlotKind, Series};
@@ -59,7 +59,7 @@ pub(crate) fn guidance_note(kind: PlotKind, traj: &Trajectory, lang: Lang) -> Op
             trf(
                 lang,
                 "figure.entry_guidance.reference",
-                &[("bank", &f(b.to_degrees(), 1)), ("n", &g.reversals.len())],
+                &[("bank", &f(rad_to_deg(b), 1)), ("n", &g.reversals.len())],
             )
         }),
         _ => None,

@@ -178,14 +178,7 @@ pub fn fly_pass(sc: &Scenario, gamma_rad: f64) -> (Pass, Trajectory) {
     let t = s.run();
     let f = t.summary.final_sample;
     let exit = if t.stop_reason == StopReason::SkipOut {
-        let mut st = s.start;
-        st.r_m = s.world.planet.radius_m + f.alt_m;
-        st.lat_rad = f.lat_rad;
-        st.lon_rad = f.lon_rad;
-        st.speed_m_s = f.speed_m_s;
-        st.flight_path_rad = f.flight_path_rad;
-        st.heading_rad = f.heading_rad;
-        match s.world.osculating_orbit(&st) {
+        match s.world.osculating_orbit(&t.state_of(&f)) {
             Some(e) if e.eccentricity < 1.0 && e.energy_j_kg < 0.0 => Exit::Orbit(e),
             Some(e) => Exit::Escape(e),
             None => Exit::Inside("no-orbit"),

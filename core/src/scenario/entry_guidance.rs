@@ -246,7 +246,9 @@ impl ScenarioFile {
                 g.heading_alignment_gain,
                 DEFAULT_HEADING_ALIGNMENT_GAIN,
             )?,
-            heading_alignment_max_bank_rad: HEADING_ALIGNMENT_MAX_BANK_DEG.to_radians(),
+            heading_alignment_max_bank_rad: crate::units::deg_to_rad(
+                HEADING_ALIGNMENT_MAX_BANK_DEG,
+            ),
             corridor_rad: (corridor.0 / r, corridor.1 / r),
             start_speed_m_s: sc.start.speed_m_s,
             max_deceleration_m_s2,

@@ -276,16 +276,7 @@ impl ReferenceFlight {
         };
         if two_legs && f.failed.is_none() {
             let (t1, end) = (f.end().t_s, *f.end());
-            let from = SphericalState {
-                r_m: world.planet.radius_m + end.alt_m,
-                lon_rad: end.lon_rad,
-                lat_rad: end.lat_rad,
-                speed_m_s: end.speed_m_s,
-                flight_path_rad: end.flight_path_rad,
-                heading_rad: end.heading_rad,
-                mass_kg: end.mass_kg,
-                heat_load_j_m2: end.heat_load_j_m2,
-            };
+            let from = f.legs[0].1.state_of(&end);
             let second = leg(&from, target_speed_m_s, ld * final_cos_bank);
             if second.stop_reason != StopReason::SpeedReached {
                 f.failed = Some(second.stop_reason.clone());
