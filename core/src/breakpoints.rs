@@ -7,7 +7,7 @@
 //! evaluation.
 
 use super::ascent::LowerGuidance;
-use super::descent::Configuration;
+use super::configuration::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::integrate::Integrator;
 use super::vehicle::Bank;

@@ -21,7 +21,7 @@
 use crate::math::DetMath;
 use nalgebra::Vector3;
 
-use super::descent::Configuration;
+use super::configuration::Configuration;
 use super::forces::{FlightConditions, Kinematics};
 use super::gravity;
 use super::state::{STATE_DIM, SphericalState, StateVector, rotate_z};

@@ -3,7 +3,8 @@
 //! that they differ only in kinematics.
 
 use super::atmosphere::AirState;
-use super::descent::{Configuration, DescentView};
+use super::configuration::Configuration;
+use super::descent::DescentView;
 use super::gravity;
 use super::guidance::{FlightGuidance, Guidance, Observed};
 use super::heating;

@@ -10,6 +10,7 @@ pub mod ascent;
 pub mod atmosphere;
 mod breakpoints;
 pub mod compare;
+pub mod configuration;
 mod csv;
 pub mod dense_output;
 pub mod descent;

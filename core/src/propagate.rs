@@ -2,8 +2,9 @@
 //! the continuous output, and summarises the peaks.
 
 use super::breakpoints::{kink_step_cap_s, schedule_step_cap_s};
+use super::configuration::Configuration;
 use super::dense_output::{flat_peak, locate_peaks};
-use super::descent::{Configuration, EngineStatus};
+use super::descent::EngineStatus;
 use super::dynamics::{Formulation, Observation};
 use super::integrate::{Integrator, Method, Step};
 use super::propagation_rhs::KeepingStepEnd;
@@ -129,14 +130,7 @@ pub fn propagate(
     } else {
         Formulation::for_model(world.model)
     };
-    let mut cfg = Configuration::default();
-    cfg.ascent.pitched_over = !held;
-    if let Some(a) = &world.ascent {
-        cfg.ascent.next_ignition_s = a.stages.first().map_or(0.0, |s| s.coast_before_s);
-    }
-    if let Some(g) = &world.entry_guidance {
-        cfg.guidance = g.initial_state(start.lat_rad, start.lon_rad, start.heading_rad);
-    }
+    let cfg = Configuration::initial(world, start, held);
     let mut run = Run {
         world,
         start,

@@ -4,7 +4,7 @@
 //! forces: a Dormand–Prince or RK4 step's last stage is f at its new state
 //! (first-same-as-last).
 
-use super::descent::Configuration;
+use super::configuration::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::forces::FlightConditions;
 use super::integrate::{RightHandSide, Step};

@@ -14,8 +14,8 @@
 //!
 //! [`Step::joined`]: super::integrate::Step::joined
 
+use super::configuration::Configuration;
 use super::dense_output::{PeakOf, step_radiative_load};
-use super::descent::Configuration;
 use super::dynamics::{Formulation, Observation};
 use super::integrate::Step;
 use super::sampling::sample_of;

@@ -2,7 +2,8 @@
 //! conditions, heating, propellant left, the thrust pitch, the inertial speed and the size of
 //! each acceleration term (what the samples, the CSV and the plots carry).
 
-use super::descent::{Configuration, EngineStatus};
+use super::configuration::Configuration;
+use super::descent::EngineStatus;
 use super::dynamics::{Formulation, Observation};
 use super::gravity;
 use super::guidance::entry::central_angle_rad;

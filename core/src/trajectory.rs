@@ -5,7 +5,7 @@ use serde::Serialize;
 
 pub use super::event::{Event, EventKind};
 
-use super::descent::Configuration;
+use super::configuration::Configuration;
 use super::dynamics::Formulation;
 use super::heating::radiative_equilibrium_wall_k;
 use super::integrate::Step;

@@ -1,5 +1,6 @@
 //! Descent and landing: parachutes deployed in sequence, a descent engine with its guidance, and
-//! the configuration (what is deployed, burning or dropped) that the equations of motion see.
+//! their parts of the configuration ([`ChuteStatus`], [`EngineStatus`]; the whole value is
+//! [`crate::configuration::Configuration`]).
 //!
 //! The configuration changes only at events (deploy, full inflation, jettison, release,
 //! ignition, gate, burnout); between events the equations are smooth, so every change stops the
@@ -92,45 +93,18 @@ pub enum EngineStatus {
     },
 }
 
-/// What the vehicle has deployed, dropped and lit at one instant: a small value carried by every
-/// integration step so that its continuous output can be re-evaluated later.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Configuration {
-    /// Per parachute, in order.
-    pub chutes: [ChuteStatus; MAX_PARACHUTES],
-    /// The engine.
-    pub engine: EngineStatus,
-    /// A launch vehicle's staging sequence.
-    pub ascent: crate::ascent::AscentStatus,
-    /// The entry guidance computer's state (its phase, command and bank slew).
-    pub guidance: crate::guidance::entry::GuidanceState,
-}
-
-impl Configuration {
-    /// Index of the next parachute to deploy, if any is left.
-    pub fn next_chute(&self, system: &DescentSystem) -> Option<usize> {
-        (0..system.parachutes.len()).find(|&i| self.chutes[i].deployed_s.is_none())
-    }
-
-    /// Whether any parachute has been deployed (the capsule then hangs below it: no lift).
-    pub fn any_chute_deployed(&self) -> bool {
-        self.chutes.iter().any(|c| c.deployed_s.is_some())
-    }
-
-    /// The parachutes' drag area Σ C_D S f(t) (m²) at time `t_s`, with f the inflation fraction.
-    pub fn chute_drag_area_m2(&self, system: &DescentSystem, t_s: f64) -> f64 {
-        system
-            .parachutes
-            .iter()
-            .zip(&self.chutes)
-            .filter_map(|(p, c)| match c.deployed_s {
-                Some(td) if !c.released => Some(if c.inflated {
-                    p.drag_area_m2
-                } else {
-                    p.drag_area_m2 * p.inflation_fraction(t_s - td)
-                }),
-                _ => None,
-            })
-            .sum()
+impl EngineStatus {
+    /// Mass dropped that is not propellant (a heat shield, a back shell) lowers the mass at
+    /// which the propellant runs out by as much (kg): the burn still ends when it is gone.
+    pub fn drop_inert_mass(&mut self, mass_kg: f64) {
+        if let Self::Burning {
+            burnout_mass_kg, ..
+        }
+        | Self::Stopped {
+            burnout_mass_kg, ..
+        } = self
+        {
+            *burnout_mass_kg -= mass_kg;
+        }
     }
 }

@@ -19,7 +19,8 @@ pub mod bank;
 pub mod descent;
 pub mod entry;
 
-use crate::descent::{Configuration, EngineStatus};
+use crate::configuration::Configuration;
+use crate::descent::EngineStatus;
 use crate::forces::Kinematics;
 use crate::state::SphericalState;
 use crate::world::World;

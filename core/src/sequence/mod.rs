@@ -1,11 +1,15 @@
-//! The events a run watches and what they do: stops, the switch to the Cartesian form, and the
-//! descent sequence (parachute deploy, inflation, jettison, release; engine ignition, gate,
-//! burnout); the launch vehicle's are in `ascent.rs`. Which events are armed depends on the
-//! configuration; every action changes it.
+//! The events a run watches and what they do: stops, phase marks and the switch to the
+//! Cartesian form (here), and the sequence that steps the [`Configuration`] through what the
+//! world declares, one part per file: the parachutes (`parachutes.rs`), the descent engine
+//! (`engine.rs`), the launch vehicle (`ascent.rs`), the entry guidance's cycle (`guidance.rs`).
+//! Each part arms its events from its own status and its actions change that status alone.
 
 mod ascent;
+mod engine;
+mod guidance;
+mod parachutes;
 
-use super::descent::{BurnPhase, Configuration, DeployTrigger, EngineLaw, EngineStatus, Ignition};
+use super::configuration::Configuration;
 use super::dynamics::Observation;
 use super::propagate::StopConditions;
 use super::trajectory::{EventKind, StopReason};
@@ -13,6 +17,9 @@ use super::units::G0_M_S2;
 use super::world::World;
 use crate::math::DetMath;
 use ascent::{apply_ascent, ascent_specs};
+use engine::{apply_engine, engine_specs};
+use guidance::{apply_guidance_cycle, guidance_cycle_spec};
+use parachutes::{apply_parachute, parachute_specs};
 
 /// A quantity an event watches.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -284,136 +291,20 @@ pub(crate) fn fixed_specs(
     specs
 }
 
-/// The descent-sequence events armed in configuration `cfg`.
+/// The sequence's events armed in configuration `cfg`, each part's from its own status: the
+/// open canopies' and the next deploy, the descent engine's, the launch vehicle's, the entry
+/// guidance's cycle.
 pub(crate) fn sequence_specs(world: &World, cfg: &Configuration) -> Vec<EventSpec> {
-    use Direction::{Down, Up};
-    let sys = &world.descent;
-    let mut specs = Vec::new();
-    for (i, (p, c)) in sys.parachutes.iter().zip(&cfg.chutes).enumerate() {
-        let Some(td) = c.deployed_s else { continue };
-        if !c.inflated && !c.released {
-            specs.push(
-                EventSpec::new(
-                    EventKind::ParachuteInflated,
-                    Quantity::Time,
-                    td + p.inflation_time_s,
-                    Up,
-                )
-                .with(Action::Inflated(i))
-                .on(i),
-            );
-        }
-        if p.jettison_mass_kg > 0.0 && !c.jettisoned {
-            specs.push(
-                EventSpec::new(
-                    EventKind::Jettison,
-                    Quantity::Time,
-                    td + p.jettison_delay_s,
-                    Up,
-                )
-                .with(Action::Jettison(i))
-                .on(i),
-            );
-        }
-        if let (Some(h), false) = (p.release_altitude_m, c.released) {
-            specs.push(
-                EventSpec::new(EventKind::ParachuteRelease, Quantity::Altitude, h, Down)
-                    .with(Action::Release(i))
-                    .on(i),
-            );
-        }
-    }
-    // The next deploy after the open canopies' own events, so that at one instant an opening
-    // completes before the next canopy cuts it away.
-    if let Some(i) = cfg.next_chute(sys) {
-        let previous = i
-            .checked_sub(1)
-            .and_then(|p| cfg.chutes[p].deployed_s)
-            .unwrap_or(0.0);
-        let (q, target, dir) = match sys.parachutes[i].trigger {
-            DeployTrigger::Mach(m) => (Quantity::Mach, m, Down),
-            DeployTrigger::DynamicPressure(p) => (Quantity::DynamicPressure, p, Down),
-            DeployTrigger::Altitude(h) => (Quantity::Altitude, h, Down),
-            DeployTrigger::Time(t) => (Quantity::Time, t, Up),
-            DeployTrigger::AfterPrevious(dt) => (Quantity::Time, previous + dt, Up),
-        };
-        specs.push(
-            EventSpec::new(EventKind::ParachuteDeploy, q, target, dir)
-                .with(Action::Deploy(i))
-                .on(i),
-        );
-    }
-    if let Some(e) = &sys.engine {
-        match cfg.engine {
-            EngineStatus::Off => {
-                let spec = |q, target, dir| {
-                    EventSpec::new(EventKind::EngineIgnition, q, target, dir).with(Action::Ignite)
-                };
-                specs.push(match e.ignition {
-                    // Time 0 is already past at the start: it fires at once.
-                    Ignition::AtStart => spec(Quantity::Time, 0.0, Up),
-                    Ignition::Altitude(h) => spec(Quantity::Altitude, h, Down),
-                    Ignition::Speed(v) => spec(Quantity::Speed, v, Down),
-                    Ignition::RequiredThrottle(x) => spec(Quantity::RequiredThrottle, x, Up),
-                });
-            }
-            EngineStatus::Burning {
-                burnout_mass_kg,
-                phase,
-                ..
-            } => {
-                specs.push(
-                    EventSpec::new(
-                        EventKind::EngineBurnout,
-                        Quantity::Mass,
-                        burnout_mass_kg,
-                        Down,
-                    )
-                    .with(Action::Burnout),
-                );
-                if matches!(
-                    e.guidance,
-                    EngineLaw::GravityTurn | EngineLaw::ConstantThrust
-                ) {
-                    specs.push(
-                        EventSpec::new(
-                            EventKind::EngineCutoff,
-                            Quantity::Speed,
-                            RETRO_CUTOFF_SPEED_M_S,
-                            Down,
-                        )
-                        .with(Action::Cutoff),
-                    );
-                }
-                if let BurnPhase::Braking { gate_s } = phase {
-                    specs.push(
-                        EventSpec::new(
-                            EventKind::Gate,
-                            Quantity::Time,
-                            gate_s - super::descent::GATE_HANDOVER_S,
-                            Up,
-                        )
-                        .with(Action::Gate),
-                    );
-                }
-            }
-            EngineStatus::Stopped { .. } => {}
-        }
+    let mut specs = parachute_specs(&world.descent, &cfg.chutes);
+    if let Some(e) = &world.descent.engine {
+        specs.extend(engine_specs(e, &cfg.engine));
     }
     if let Some(a) = &world.ascent {
         specs.extend(ascent_specs(world, a, &cfg.ascent));
     }
     // The entry guidance flies until a canopy opens (the capsule then hangs below it).
     if world.entry_guidance.is_some() && !cfg.any_chute_deployed() {
-        specs.push(
-            EventSpec::new(
-                EventKind::GuidanceCycle,
-                Quantity::Time,
-                cfg.guidance.next_cycle_s,
-                Up,
-            )
-            .with(Action::GuidanceCycle),
-        );
+        specs.push(guidance_cycle_spec(&cfg.guidance));
     }
     specs
 }
@@ -447,14 +338,15 @@ pub(crate) struct Applied {
     pub last_burn_over: bool,
 }
 
-/// Applies a descent-sequence action at observation `o`, changing `cfg`.
+/// Applies a sequence action at observation `o`: the part of `cfg` that owns the action
+/// changes, and nothing else but the one declared flow between parts (a jettisoned mass is not
+/// the descent engine's propellant).
 pub(crate) fn apply(
     world: &World,
     action: Action,
     o: &Observation,
     cfg: &mut Configuration,
 ) -> Applied {
-    let sys = &world.descent;
     let mut out = Applied {
         drop_mass_kg: 0.0,
         stop: None,
@@ -463,84 +355,13 @@ pub(crate) fn apply(
         last_burn_over: false,
     };
     match action {
-        Action::Deploy(i) => {
-            // The one before is cut away when this one opens (drogue → main).
-            if let Some(p) = i.checked_sub(1) {
-                cfg.chutes[p].released = true;
-            }
-            // An instant opening (filling time 0) is inflated at once by its own event, armed
-            // already past.
-            cfg.chutes[i].deployed_s = Some(o.t_s);
+        Action::Deploy(_) | Action::Inflated(_) | Action::Jettison(_) | Action::Release(_) => {
+            apply_parachute(&world.descent, action, o, &mut cfg.chutes, &mut out);
+            cfg.engine.drop_inert_mass(out.drop_mass_kg);
         }
-        Action::Inflated(i) => cfg.chutes[i].inflated = true,
-        Action::Jettison(i) => {
-            cfg.chutes[i].jettisoned = true;
-            out.drop_mass_kg = sys.parachutes[i].jettison_mass_kg;
-            // What is dropped is not propellant: the mass at which it runs out falls with it.
-            if let EngineStatus::Burning {
-                burnout_mass_kg, ..
-            }
-            | EngineStatus::Stopped {
-                burnout_mass_kg, ..
-            } = &mut cfg.engine
-            {
-                *burnout_mass_kg -= out.drop_mass_kg;
-            }
-        }
-        Action::Release(i) => cfg.chutes[i].released = true,
-        Action::Ignite => {
-            if let Some(e) = &sys.engine {
-                let m = o.state.mass_kg;
-                let phase = match e.guidance {
-                    EngineLaw::Apollo(g) => {
-                        let k = super::forces::Kinematics::of(world, o);
-                        let t_go = g
-                            .gate_time_s
-                            .unwrap_or_else(|| {
-                                e.default_gate_time_s(
-                                    &world.descent_view(&k, o.conditions.drag_m_s2),
-                                )
-                            })
-                            .max(2.0 * super::descent::GATE_HANDOVER_S);
-                        BurnPhase::Braking {
-                            gate_s: o.t_s + t_go,
-                        }
-                    }
-                    EngineLaw::GravityTurn | EngineLaw::ConstantThrust => BurnPhase::Steady,
-                };
-                cfg.engine = EngineStatus::Burning {
-                    ignited_s: o.t_s,
-                    ignition_mass_kg: m,
-                    burnout_mass_kg: m - e.propellant_kg,
-                    phase,
-                };
-            }
-        }
-        Action::Gate => {
-            if let EngineStatus::Burning { phase, .. } = &mut cfg.engine {
-                *phase = BurnPhase::Vertical;
-            }
-        }
-        Action::Burnout | Action::Cutoff => {
-            if let EngineStatus::Burning {
-                ignited_s,
-                ignition_mass_kg,
-                burnout_mass_kg,
-                ..
-            } = cfg.engine
-            {
-                cfg.engine = EngineStatus::Stopped {
-                    ignited_s,
-                    ignition_mass_kg,
-                    burnout_mass_kg,
-                };
-                // Solid retro-rockets burn out by design; a guided descent that runs dry fails.
-                let guided = sys
-                    .engine
-                    .is_some_and(|e| e.guidance != EngineLaw::ConstantThrust);
-                if guided && matches!(action, Action::Burnout) {
-                    out.stop = Some(StopReason::PropellantDepleted);
-                }
+        Action::Ignite | Action::Gate | Action::Burnout | Action::Cutoff => {
+            if let Some(e) = &world.descent.engine {
+                apply_engine(world, e, action, o, &mut cfg.engine, &mut out);
             }
         }
         Action::StageIgnite
@@ -553,13 +374,110 @@ pub(crate) fn apply(
             }
         }
         Action::GuidanceCycle => {
-            if let Some(g) = &world.entry_guidance
-                && g.cycle(world, o, &mut cfg.guidance)
-            {
-                out.also = Some(EventKind::BankReversal);
+            if let Some(g) = &world.entry_guidance {
+                apply_guidance_cycle(world, g, o, &mut cfg.guidance, &mut out);
             }
         }
         Action::Record | Action::Stop(_) | Action::SwitchToCartesian | Action::HeldApogee => {}
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::Formulation;
+
+    /// Which part of the configuration an action belongs to.
+    fn owner(action: Action) -> &'static str {
+        match action {
+            Action::Deploy(_) | Action::Inflated(_) | Action::Jettison(_) | Action::Release(_) => {
+                "chutes"
+            }
+            Action::Ignite | Action::Gate | Action::Burnout | Action::Cutoff => "engine",
+            Action::GuidanceCycle => "guidance",
+            _ => "ascent",
+        }
+    }
+
+    /// Each part of `cfg` that differs from `before`'s.
+    fn changed(before: &Configuration, after: &Configuration) -> Vec<&'static str> {
+        let mut parts = Vec::new();
+        if before.chutes != after.chutes {
+            parts.push("chutes");
+        }
+        if before.engine != after.engine {
+            parts.push("engine");
+        }
+        if before.ascent != after.ascent {
+            parts.push("ascent");
+        }
+        if before.guidance != after.guidance {
+            parts.push("guidance");
+        }
+        parts
+    }
+
+    #[test]
+    fn every_action_steps_only_its_own_part_of_the_configuration() {
+        // Every configuration reachable by firing armed events in any order (at the start
+        // state, whatever the physics would do first), over presets that between them declare
+        // parachutes with jettisons, a descent engine, stages with a fairing, and an entry
+        // guidance.
+        let declared = [
+            ("pathfinder", &["chutes", "engine"][..]),
+            ("apollo-lm", &["engine"]),
+            ("msl-guided", &["guidance"]),
+            ("saturn-v", &["ascent"]),
+        ];
+        for (id, parts_declared) in declared {
+            let sc = crate::preset(id).expect("a preset").scenario();
+            let w = &sc.world;
+            let y = sc.start.to_vector();
+            let o = w.observe(Formulation::Spherical, 0.0, &y);
+            let (mut todo, mut seen) = (
+                vec![Configuration::initial(w, &sc.start, false)],
+                Vec::new(),
+            );
+            let mut stepped: Vec<&str> = Vec::new();
+            let mut flows = 0;
+            while let Some(cfg) = todo.pop() {
+                if seen.contains(&cfg) || seen.len() > 500 {
+                    continue;
+                }
+                for spec in sequence_specs(w, &cfg) {
+                    let mut next = cfg;
+                    let out = apply(w, spec.action, &o, &mut next);
+                    let parts = changed(&cfg, &next);
+                    let own = owner(spec.action);
+                    if !stepped.contains(&own) {
+                        stepped.push(own);
+                    }
+                    // The one declared flow: a jettisoned mass lowers the engine's burnout mass.
+                    let flow =
+                        own == "chutes" && out.drop_mass_kg > 0.0 && parts == ["chutes", "engine"];
+                    flows += usize::from(flow);
+                    assert!(
+                        parts.iter().all(|p| *p == own) || flow,
+                        "{id}: {:?} changed {parts:?}, not only {own}",
+                        spec.action
+                    );
+                    todo.push(next);
+                }
+                seen.push(cfg);
+            }
+            stepped.sort_unstable();
+            assert_eq!(
+                stepped, parts_declared,
+                "{id}: the parts its actions stepped"
+            );
+            // Pathfinder drops its heat shield and back shell under the canopy, before and
+            // after the retro-rockets light: the flow is met there.
+            assert_eq!(
+                flows > 0,
+                id == "pathfinder",
+                "{id}: jettisons with the engine lit"
+            );
+        }
+    }
 }

@@ -4,7 +4,7 @@
 //! is 1e-6 relative in position and speed.
 
 use edla_core::Scenario;
-use edla_core::descent::Configuration;
+use edla_core::configuration::Configuration;
 use edla_core::dynamics::Formulation;
 use edla_core::integrate::{Integrator, Method};
 use edla_core::state::{SphericalState, StateVector};

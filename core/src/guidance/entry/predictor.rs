@@ -12,7 +12,7 @@
 //! model's density with the mass m / K gives exactly the accelerations of the density K ρ
 //! (gravity does not depend on the mass, and an entry burns no propellant).
 
-use crate::descent::Configuration;
+use crate::configuration::Configuration;
 use crate::dynamics::Formulation;
 use crate::guidance::entry::slew::BankSlew;
 use crate::state::SphericalState;
