@@ -9,6 +9,7 @@ use serde::Serialize;
 use crate::i18n::{Lang, model_in, tr, trf};
 use crate::sim::compare::{Comparison, ComparisonKind, Outcome, RunLabel};
 use crate::sim::scenario::ScenarioError;
+use crate::sim::scenario::error::fill;
 use crate::sim::theory::fit::ExponentialFit;
 use crate::sim::theory::report::{ClosedForm, Note, TheoryReport, TheoryRow};
 use crate::sim::trajectory::{StopReason, Trajectory};
@@ -35,19 +36,15 @@ impl StopReasonWords for StopReason {
 
 /// A scenario error in words.
 pub trait ScenarioErrorWords {
-    /// The error in `lang`: a value out of range in that language's words (`[core.error]`),
-    /// any other as the core writes it (English; it names the key either way).
+    /// The error in `lang`: its key, then its message `[core.error] <id>` with its values; in
+    /// English the core's own words (its message templates), and so where a language lacks one.
     fn describe_in(&self, lang: Lang) -> String;
 }
 
 impl ScenarioErrorWords for ScenarioError {
     fn describe_in(&self, lang: Lang) -> String {
-        match &self.out_of_range {
-            Some((value, range)) => trf(
-                lang,
-                "core.error.out_of_range",
-                &[("key", &self.key), ("value", value), ("range", range)],
-            ),
+        match lang.table().get(&format!("core.error.{}", self.id)) {
+            Some(template) => format!("{}: {}", self.key, fill(template, &self.vars)),
             None => self.to_string(),
         }
     }

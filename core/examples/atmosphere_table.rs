@@ -29,7 +29,7 @@ fn main() {
         std::process::exit(1)
     });
     let sc = edla_core::scenario::Scenario::from_toml(&text, None).unwrap_or_else(|e| {
-        eprintln!("{path}: {}: {}", e.key, e.message);
+        eprintln!("{path}: {}: {}", e.key, e.message());
         std::process::exit(1)
     });
     let n = (top_km * 1e3 / step_m).round() as usize;

@@ -21,14 +21,18 @@ fn words(s: &str) -> BTreeSet<String> {
         .collect()
 }
 
-/// The words of the figure's and the core's strings in `lang`'s table (the glossary of names
+/// The words of the figure's and the core's strings (but its scenario errors) in `lang`'s table (the glossary of names
 /// included: its English keys are not English-only words of the figure).
 fn table_words(lang: Lang) -> BTreeSet<String> {
     let table: toml::Table = source_of(lang).parse().unwrap();
     let mut flat = HashMap::new();
     edla::i18n::flatten("", &table, &mut flat).unwrap();
     flat.iter()
-        .filter(|(k, _)| k.starts_with("figure.") || k.starts_with("core."))
+        // The scenario errors (`core.error.`) quote the file's English values (`model =
+        // "rotating"`) and are not the figure's words.
+        .filter(|(k, _)| {
+            (k.starts_with("figure.") || k.starts_with("core.")) && !k.starts_with("core.error.")
+        })
         .flat_map(|(k, v)| {
             let mut w = words(v);
             if let Some(name) = k.strip_prefix("figure.name.") {

@@ -46,7 +46,10 @@ fn italian_has_exactly_the_english_keys_and_placeholders() {
     let extra: Vec<_> = it
         .keys()
         .filter(|k| {
-            !en.contains_key(*k) && !k.starts_with("figure.name.") && !k.starts_with("app.preset.")
+            !en.contains_key(*k)
+                && !k.starts_with("figure.name.")
+                && !k.starts_with("app.preset.")
+                && !k.starts_with("core.error.")
         })
         .collect();
     assert!(
@@ -69,6 +72,32 @@ fn italian_has_exactly_the_english_keys_and_placeholders() {
             "{k}: empty in Italian"
         );
     }
+}
+
+/// The core's scenario errors have their English in the core (`core/src/scenario/messages/`);
+/// Italian has each of them, with the same placeholders, and none the core lacks.
+#[test]
+fn every_core_error_is_in_italian_with_its_placeholders() {
+    use edla::sim::scenario::messages;
+    let it = strings(Lang::It);
+    let mut missing = Vec::new();
+    for (id, english) in messages::all() {
+        let key = format!("core.error.{id}");
+        match it.get(&key) {
+            Some(t) => assert_eq!(placeholders(english), placeholders(t), "{key}"),
+            None => missing.push(key),
+        }
+    }
+    assert!(missing.is_empty(), "it.toml lacks: {missing:?}");
+    let stray: Vec<_> = it
+        .keys()
+        .filter_map(|k| k.strip_prefix("core.error."))
+        .filter(|id| messages::english(id).is_none())
+        .collect();
+    assert!(
+        stray.is_empty(),
+        "it.toml has errors the core lacks: {stray:?}"
+    );
 }
 
 #[test]

@@ -190,7 +190,7 @@ fn missing_blocks_and_keys() {
     let without_start = format!("{}{}", &BASE[..start_end], &BASE[vehicle_at..]);
     let e = err(&without_start);
     assert_eq!(e.key, "start");
-    assert!(e.message.contains("missing"));
+    assert!(e.message().contains("missing"));
     let e = err(&with("mass_kg = 86.5\n", ""));
     assert_eq!(e.key, "vehicle.mass_kg");
 }
@@ -202,10 +202,10 @@ fn unsorted_schedules_and_toml_syntax_errors() {
         "bank_schedule_time = [[10.0, 5.0], [5.0, 0.0]]",
     ));
     assert_eq!(e.key, "vehicle.bank_schedule_time");
-    assert!(e.message.contains("increasing"));
+    assert!(e.message().contains("increasing"));
     let e = err("name = \"x\"\n[start\naltitude_km = 1");
     assert_eq!(e.key, "scenario");
-    assert!(e.message.contains("line 2"), "{e}");
+    assert!(e.message().contains("line 2"), "{e}");
 }
 
 #[test]
@@ -293,7 +293,24 @@ fn a_range_error_is_said_in_italian_with_its_key_and_range() {
         "{it}"
     );
     assert!(it.contains(" kg"), "{it}");
-    // An error of another kind keeps the core's words and its key.
-    let other = err(&with("mass_kg = 86.5", "mass_kg = \"heavy\""));
-    assert_eq!(other.describe_in(Lang::It), other.to_string());
+}
+
+/// Every error of the catalogue above is said in Italian: its key, then the message
+/// `[core.error] <id>` of `it.toml` (not the English), with every value the English shows.
+#[test]
+fn every_case_is_said_in_italian_with_its_values() {
+    use edla::i18n::Lang;
+    for (from, to, _, _) in CASES {
+        let e = err(&with(from, to));
+        let (en, it) = (e.describe_in(Lang::En), e.describe_in(Lang::It));
+        assert_eq!(en, e.to_string());
+        assert!(it.starts_with(&format!("{}: ", e.key)), "{it}");
+        assert_ne!(it, en, "{}: not translated ({})", e.id, en);
+        for (name, value) in &e.vars {
+            assert!(
+                it.contains(value.as_str()),
+                "{it:?} lacks {name} = {value:?}"
+            );
+        }
+    }
 }

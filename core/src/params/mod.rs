@@ -174,12 +174,11 @@ pub fn check_range(key: &str, v: f64, range: Range, unit: &str) -> Result<f64, S
     } else {
         format!(" {unit}")
     };
-    let mut e = ScenarioError::new(
+    Err(ScenarioError::new(
         key,
-        format!("{} is out of range: allowed {text}{unit}", number(v)),
-    );
-    e.out_of_range = Some((number(v), format!("{text}{unit}")));
-    Err(e)
+        "out_of_range",
+        &[("value", &number(v)), ("range", &format!("{text}{unit}"))],
+    ))
 }
 
 /// A number as an error message writes it: plainly, or in exponent form when tiny or huge

@@ -22,13 +22,14 @@ pub(super) fn interface_state(
     if st.speed_km_s.is_some() {
         return Err(ScenarioError::new(
             "start.speed_km_s",
-            "an approach's speed comes from v_infinity_km_s: remove speed_km_s",
+            "start.approach_speed_given",
+            &[],
         ));
     }
     let v_inf_km_s = P::START_V_INFINITY.check(required(
         P::START_V_INFINITY.key,
         st.v_infinity_km_s,
-        "the hyperbolic excess speed in km/s",
+        "start.missing_v_infinity",
     )?)?;
     let mu = planet.mu_m3_s2;
     let r_ei = planet.radius_m + km_to_m(alt_km);
@@ -38,7 +39,8 @@ pub(super) fn interface_state(
         (Some(_), Some(_)) => {
             return Err(ScenarioError::new(
                 "start.periapsis_altitude_km",
-                "an approach takes its periapsis altitude or its flight-path angle, not both",
+                "start.periapsis_and_flight_path",
+                &[],
             ));
         }
         (None, Some(g)) => P::START_FLIGHT_PATH.check(g)?,
@@ -48,10 +50,12 @@ pub(super) fn interface_state(
             if !(r_p > 0.0 && r_p < r_ei) {
                 return Err(ScenarioError::new(
                     P::START_PERIAPSIS_ALTITUDE.key,
-                    format!(
-                        "{hp} km: the periapsis lies between the planet's centre and the entry interface, allowed ({:.0}, {alt_km}) km",
-                        -planet.radius_m / 1e3
-                    ),
+                    "start.periapsis_outside",
+                    &[
+                        ("value", &hp),
+                        ("centre", &format!("{:.0}", -planet.radius_m / 1e3)),
+                        ("interface", &alt_km),
+                    ],
                 ));
             }
             let v_p = (v_inf * v_inf + 2.0 * mu / r_p).sqrt();
@@ -61,7 +65,8 @@ pub(super) fn interface_state(
         (None, None) => {
             return Err(ScenarioError::new(
                 P::START_PERIAPSIS_ALTITUDE.key,
-                "missing: an approach takes its vacuum periapsis altitude in km (or flight_path_deg)",
+                "start.missing_periapsis",
+                &[],
             ));
         }
     };

@@ -25,8 +25,12 @@ pub(super) struct AscentContext {
     pub start_flight_path_rad: f64,
 }
 
-fn err(key: impl Into<String>, msg: impl Into<String>) -> ScenarioError {
-    ScenarioError::new(key, msg)
+fn err(
+    key: impl Into<String>,
+    id: &'static str,
+    vars: &[(&'static str, &dyn std::fmt::Display)],
+) -> ScenarioError {
+    ScenarioError::new(key, id, vars)
 }
 
 impl ScenarioFile {
@@ -54,7 +58,7 @@ impl ScenarioFile {
                 ),
             ] {
                 if given {
-                    return Err(err(key, "applies to a launch vehicle: add [[stages]]"));
+                    return Err(err(key, "ascent.needs_stages", &[]));
                 }
             }
             return Ok(None);
@@ -62,7 +66,8 @@ impl ScenarioFile {
         if files.is_empty() || files.len() > MAX_STAGES {
             return Err(err(
                 "stages",
-                format!("{} stages: allowed 1 to {MAX_STAGES}", files.len()),
+                "ascent.stage_count",
+                &[("count", &files.len()), ("max", &MAX_STAGES)],
             ));
         }
         let mut stages = Vec::new();
@@ -78,13 +83,15 @@ impl ScenarioFile {
             (Some(_), None) => {
                 return Err(err(
                     "vehicle.fairing_jettison_altitude_km",
-                    "missing: the altitude in km at which the fairing goes",
+                    "ascent.missing_fairing_altitude",
+                    &[],
                 ));
             }
             (None, Some(_)) => {
                 return Err(err(
                     "vehicle.fairing_kg",
-                    "missing: the fairing's mass in kg (for its jettison altitude)",
+                    "ascent.missing_fairing_mass",
+                    &[],
                 ));
             }
             (None, None) => None,
@@ -102,9 +109,8 @@ impl ScenarioFile {
         {
             return Err(err(
                 "vehicle.mass_kg",
-                format!(
-                    "{m} kg disagrees with the lift-off mass of the stages, payload and fairing ({m0} kg): omit it"
-                ),
+                "ascent.mass_disagrees",
+                &[("mass", &m), ("liftoff", &m0)],
             ));
         }
         if ctx.from_pad {
@@ -114,12 +120,12 @@ impl ScenarioFile {
             if s.coast_before_s == 0.0 && thrust <= weight {
                 return Err(err(
                     "stages[0].thrust_kn",
-                    format!(
-                        "thrust-to-weight at lift-off {:.3} ≤ 1 ({:.1} kN against {:.1} kN): the vehicle cannot leave the pad",
-                        thrust / weight,
-                        thrust / 1e3,
-                        weight / 1e3
-                    ),
+                    "ascent.thrust_to_weight",
+                    &[
+                        ("ratio", &format!("{:.3}", thrust / weight)),
+                        ("thrust", &format!("{:.1}", thrust / 1e3)),
+                        ("weight", &format!("{:.1}", weight / 1e3)),
+                    ],
                 ));
             }
         }
@@ -135,7 +141,8 @@ impl ScenarioFile {
             if ctx.from_pad && ctx.start_flight_path_rad.dcos().abs() > 1e-9 {
                 return Err(err(
                     "guidance",
-                    "missing: an inclined start from rest needs kind = \"gravity-turn\" with its pitch-over (the end of the held start path)",
+                    "ascent.missing_inclined_start_guidance",
+                    &[],
                 ));
             }
             return Ok(AscentGuidance {
@@ -148,7 +155,7 @@ impl ScenarioFile {
             required(
                 "guidance.kind",
                 g.kind.as_deref(),
-                "gravity-turn or pitch-table",
+                "ascent.missing_guidance_kind",
             )?,
             &["gravity-turn", "pitch-table"],
         )?;
@@ -160,7 +167,8 @@ impl ScenarioFile {
             if g.pitch_table.is_some() {
                 return Err(err(
                     "guidance.pitch_table",
-                    "applies to kind = \"pitch-table\"",
+                    "ascent.pitch_table_needs_kind",
+                    &[],
                 ));
             }
             let given: Vec<PitchOver> = [
@@ -184,7 +192,8 @@ impl ScenarioFile {
             if given.len() != 1 {
                 return Err(err(
                     "guidance.pitch_over_altitude_km",
-                    "give exactly one of pitch_over_altitude_km, pitch_over_time_s, pitch_over_speed_m_s",
+                    "ascent.one_pitch_over",
+                    &[],
                 ));
             }
             LowerGuidance::GravityTurn {
@@ -192,16 +201,15 @@ impl ScenarioFile {
                 flight_path_rad: kick,
             }
         } else {
-            let pts = g.pitch_table.as_ref().ok_or_else(|| {
-                err(
-                    "guidance.pitch_table",
-                    "missing: [[time_s, pitch_deg], …] in increasing time",
-                )
-            })?;
+            let pts = g
+                .pitch_table
+                .as_ref()
+                .ok_or_else(|| err("guidance.pitch_table", "ascent.missing_pitch_table", &[]))?;
             if pts.is_empty() {
                 return Err(err(
                     "guidance.pitch_table",
-                    "needs at least one [time_s, pitch_deg] point",
+                    "ascent.pitch_table_needs_a_point",
+                    &[],
                 ));
             }
             table_rows("guidance.pitch_table", pts)?;
@@ -215,9 +223,8 @@ impl ScenarioFile {
                 {
                     return Err(err(
                         key,
-                        format!(
-                            "time {t} s is out of order: times must increase (previous {t_prev} s)"
-                        ),
+                        "ascent.pitch_table_out_of_order",
+                        &[("time", &t), ("previous", &t_prev)],
                     ));
                 }
                 points.push((t, deg_to_rad(pitch)));
@@ -225,10 +232,11 @@ impl ScenarioFile {
             if ctx.from_pad && (points[0].1 - ctx.start_flight_path_rad).abs() > 1e-9 {
                 return Err(err(
                     "guidance.pitch_table[0]",
-                    format!(
-                        "from rest the table must start at the start flight-path angle ({}°)",
-                        crate::units::rad_to_deg(ctx.start_flight_path_rad)
-                    ),
+                    "ascent.pitch_table_start",
+                    &[(
+                        "angle",
+                        &crate::units::rad_to_deg(ctx.start_flight_path_rad),
+                    )],
                 ));
             }
             LowerGuidance::PitchTable {
@@ -247,7 +255,7 @@ impl ScenarioFile {
                     ("guidance.upper_pitch_deg", g.upper_pitch_deg.is_some()),
                 ] {
                     if given {
-                        return Err(err(key, "applies with upper_stage_law"));
+                        return Err(err(key, "ascent.needs_upper_stage_law", &[]));
                     }
                 }
                 None
@@ -262,9 +270,8 @@ impl ScenarioFile {
                 if from < 1 || from > n_stages as u64 {
                     return Err(err(
                         "guidance.upper_from_stage",
-                        format!(
-                            "{from} is out of range: allowed [1, {n_stages}] (1 = the bottom stage)"
-                        ),
+                        "ascent.upper_from_stage_out_of_range",
+                        &[("value", &from), ("stages", &n_stages)],
                     ));
                 }
                 let (other, other_given) = if law == "explicit" {
@@ -278,7 +285,8 @@ impl ScenarioFile {
                 if other_given {
                     return Err(err(
                         other,
-                        format!("does not apply to upper_stage_law = \"{law}\""),
+                        "ascent.not_for_upper_stage_law",
+                        &[("law", &law)],
                     ));
                 }
                 let law = if law == "explicit" {
@@ -286,7 +294,7 @@ impl ScenarioFile {
                         target_altitude_m: km_to_m(P::GUIDANCE_TARGET_ALTITUDE.check(required(
                             "guidance.target_altitude_km",
                             g.target_altitude_km,
-                            "the target orbit's altitude in km",
+                            "ascent.missing_target_altitude",
                         )?)?),
                     }
                 } else {
@@ -294,7 +302,7 @@ impl ScenarioFile {
                         pitch_rad: deg_to_rad(P::GUIDANCE_UPPER_PITCH.check(required(
                             "guidance.upper_pitch_deg",
                             g.upper_pitch_deg,
-                            "the pitch above the horizon in degrees",
+                            "ascent.missing_upper_pitch",
                         )?)?),
                     }
                 };
@@ -313,19 +321,20 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
         required(
             &key("propellant_kg"),
             f.propellant_kg,
-            "propellant mass in kg",
+            "ascent.missing_stage_propellant",
         )?,
     )?;
     let dry_kg = P::STAGE_DRY.check_at(
         &key("dry_kg"),
-        required(&key("dry_kg"), f.dry_kg, "dry (structural) mass in kg")?,
+        required(&key("dry_kg"), f.dry_kg, "ascent.missing_stage_dry")?,
     )?;
     let (isp_vacuum_s, area) = match (f.isp_s, f.isp_vacuum_s) {
         (Some(isp), None) => {
             if f.nozzle_exit_area_m2.is_some() {
                 return Err(err(
                     key("nozzle_exit_area_m2"),
-                    "applies with isp_vacuum_s (a thrust that changes with the ambient pressure)",
+                    "ascent.nozzle_needs_isp_vacuum",
+                    &[],
                 ));
             }
             (P::STAGE_ISP.check_at(&key("isp_s"), isp)?, 0.0)
@@ -338,16 +347,10 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
             )?,
         ),
         (Some(_), Some(_)) => {
-            return Err(err(
-                key("isp_vacuum_s"),
-                "give isp_s or isp_vacuum_s, not both",
-            ));
+            return Err(err(key("isp_vacuum_s"), "ascent.isp_and_isp_vacuum", &[]));
         }
         (None, None) => {
-            return Err(err(
-                key("isp_s"),
-                "missing: specific impulse in s (isp_s, or isp_vacuum_s with nozzle_exit_area_m2)",
-            ));
+            return Err(err(key("isp_s"), "ascent.missing_isp", &[]));
         }
     };
     let c = isp_vacuum_s * G0_M_S2;
@@ -357,10 +360,7 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
         f.mass_flow_kg_s.is_some(),
     ];
     if given.iter().filter(|g| **g).count() > 1 {
-        return Err(err(
-            key("mass_flow_kg_s"),
-            "give one of thrust_kn, thrust_vacuum_kn, mass_flow_kg_s",
-        ));
+        return Err(err(key("mass_flow_kg_s"), "ascent.several_thrusts", &[]));
     }
     let burn_given = match f.burn_time_s {
         Some(t) => Some(P::STAGE_BURN_TIME.check_at(&key("burn_time_s"), t)?),
@@ -376,10 +376,7 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
     } else if let Some(t) = burn_given {
         propellant_kg / t * c
     } else {
-        return Err(err(
-            key("thrust_kn"),
-            "missing: one of thrust_kn, thrust_vacuum_kn, mass_flow_kg_s (or burn_time_s alone)",
-        ));
+        return Err(err(key("thrust_kn"), "ascent.missing_thrust", &[]));
     };
     let flow = vacuum_thrust_n / c;
     let propellant_time_s = propellant_kg / flow;
@@ -387,9 +384,12 @@ fn stage(i: usize, f: &super::StageFile, surface_pa: f64) -> Result<Stage, Scena
         Some(t) if t > propellant_time_s * (1.0 + 1e-9) => {
             return Err(err(
                 key("burn_time_s"),
-                format!(
-                    "{t} s is longer than the propellant lasts ({propellant_time_s:.3} s at {flow:.3} kg/s)"
-                ),
+                "ascent.burn_longer_than_propellant",
+                &[
+                    ("time", &t),
+                    ("propellant_time", &format!("{propellant_time_s:.3}")),
+                    ("flow", &format!("{flow:.3}")),
+                ],
             ));
         }
         Some(t) => t.min(propellant_time_s),

@@ -49,10 +49,8 @@ pub fn check_scenario_size(bytes: u64) -> Result<(), ScenarioError> {
     }
     Err(ScenarioError::new(
         "scenario",
-        format!(
-            "{bytes} bytes is too large for a scenario file: allowed [0, {MAX_SCENARIO_BYTES}] \
-             bytes (1 MiB)"
-        ),
+        "file_too_large",
+        &[("bytes", &bytes), ("max", &MAX_SCENARIO_BYTES)],
     ))
 }
 
@@ -63,15 +61,18 @@ pub(super) fn table_rows<T>(key: &str, rows: &[T]) -> Result<(), ScenarioError> 
     }
     Err(ScenarioError::new(
         key,
-        format!(
-            "{} rows is too many: allowed [1, {MAX_INLINE_TABLE_ROWS}] rows",
-            rows.len()
-        ),
+        "too_many_rows",
+        &[("rows", &rows.len()), ("max", &MAX_INLINE_TABLE_ROWS)],
     ))
 }
 
-pub(super) fn required<T: Copy>(key: &str, v: Option<T>, what: &str) -> Result<T, ScenarioError> {
-    v.ok_or_else(|| ScenarioError::new(key, format!("missing: {what}")))
+/// The value `v` of `key`, or the error `missing` (a message id: what is missing, in words).
+pub(super) fn required<T: Copy>(
+    key: &str,
+    v: Option<T>,
+    missing: &'static str,
+) -> Result<T, ScenarioError> {
+    v.ok_or_else(|| ScenarioError::new(key, missing, &[]))
 }
 
 pub(super) fn choice<'a>(
@@ -84,7 +85,11 @@ pub(super) fn choice<'a>(
     } else {
         Err(ScenarioError::new(
             key,
-            format!("unknown value {v:?} (allowed: {})", allowed.join(", ")),
+            "unknown_value",
+            &[
+                ("value", &format!("{v:?}")),
+                ("allowed", &allowed.join(", ")),
+            ],
         ))
     }
 }
@@ -97,7 +102,7 @@ pub(super) fn schedule(
     y: &crate::params::Param,
 ) -> Result<Vec<(f64, f64)>, ScenarioError> {
     if pts.is_empty() {
-        return Err(ScenarioError::new(key, "needs at least one [x, y] point"));
+        return Err(ScenarioError::new(key, "needs_a_point", &[]));
     }
     table_rows(key, pts)?;
     pts.iter()

@@ -34,10 +34,8 @@ impl ScenarioFile {
         if files.len() > MAX_PARACHUTES {
             return Err(ScenarioError::new(
                 "parachutes",
-                format!(
-                    "{} parachutes: allowed at most {MAX_PARACHUTES}",
-                    files.len()
-                ),
+                "descent.too_many_parachutes",
+                &[("count", &files.len()), ("max", &MAX_PARACHUTES)],
             ));
         }
         let mut parachutes = Vec::new();
@@ -50,9 +48,8 @@ impl ScenarioFile {
         if jettisoned_kg >= mass_kg {
             return Err(ScenarioError::new(
                 "parachutes",
-                format!(
-                    "the jettison masses add up to {jettisoned_kg} kg: allowed below vehicle.mass_kg = {mass_kg} kg"
-                ),
+                "descent.jettison_too_heavy",
+                &[("jettisoned", &jettisoned_kg), ("mass", &mass_kg)],
             ));
         }
         let engine = match &self.descent_engine {
@@ -78,24 +75,23 @@ impl ScenarioFile {
             * P::ENGINE_THRUST.check(required(
                 "descent_engine.thrust_kn",
                 e.thrust_kn,
-                "full thrust in kN",
+                "descent.missing_thrust",
             )?)?;
         let isp_s = P::ENGINE_ISP.check(required(
             "descent_engine.isp_s",
             e.isp_s,
-            "specific impulse in s",
+            "descent.missing_isp",
         )?)?;
         let propellant_kg = required(
             "descent_engine.propellant_kg",
             e.propellant_kg,
-            "propellant carried in kg",
+            "descent.missing_propellant",
         )?;
         if !(propellant_kg.is_finite() && propellant_kg > 0.0 && propellant_kg < dry_bound_kg) {
             return Err(ScenarioError::new(
                 "descent_engine.propellant_kg",
-                format!(
-                    "{propellant_kg} is out of range: allowed (0, {dry_bound_kg}) kg (vehicle.mass_kg less the jettison masses: the propellant cannot be more than the vehicle carries)"
-                ),
+                "descent.propellant_out_of_range",
+                &[("value", &propellant_kg), ("max", &dry_bound_kg)],
             ));
         }
         let min_throttle = P::ENGINE_MIN_THROTTLE.check(e.min_throttle.unwrap_or(0.0))?;
@@ -103,9 +99,8 @@ impl ScenarioFile {
         if min_throttle > max_throttle {
             return Err(ScenarioError::new(
                 "descent_engine.min_throttle",
-                format!(
-                    "{min_throttle} is above max_throttle = {max_throttle}: allowed [0, max_throttle]"
-                ),
+                "descent.min_throttle_above_max",
+                &[("min", &min_throttle), ("max", &max_throttle)],
             ));
         }
         let triggers: Vec<&str> = [
@@ -141,10 +136,8 @@ impl ScenarioFile {
             many => {
                 return Err(ScenarioError::new(
                     format!("descent_engine.{}", many[1]),
-                    format!(
-                        "the engine has at most one ignition trigger (none: at start); found {}",
-                        many.join(" and ")
-                    ),
+                    "descent.too_many_ignition_triggers",
+                    &[("found", &many.join(" and "))],
                 ));
             }
         };
@@ -194,7 +187,8 @@ impl ScenarioFile {
             if let Some((k, _)) = gate_keys.iter().find(|(_, set)| *set) {
                 return Err(ScenarioError::new(
                     format!("descent_engine.{k}"),
-                    format!("applies only to guidance = \"apollo\" (not {guidance:?})"),
+                    "descent.applies_only_to_apollo",
+                    &[("guidance", &format!("{guidance:?}"))],
                 ));
             }
             if guidance == "constant-thrust" {
@@ -232,7 +226,7 @@ fn parachute(
         required(
             &key("drag_coefficient"),
             f.drag_coefficient,
-            "the canopy's drag coefficient on its nominal area",
+            "descent.missing_drag_coefficient",
         )?,
     )?;
     let trigger = deploy_trigger(i, f, start_alt_km, terrain_km)?;
@@ -247,7 +241,8 @@ fn parachute(
     if f.jettison_delay_s.is_some() && f.jettison_mass_kg.is_none() {
         return Err(ScenarioError::new(
             key("jettison_delay_s"),
-            "does not apply without jettison_mass_kg",
+            "descent.jettison_delay_without_mass",
+            &[],
         ));
     }
     if let (Some(r), DeployTrigger::Altitude(h)) = (f.release_altitude_km, trigger)
@@ -255,10 +250,8 @@ fn parachute(
     {
         return Err(ScenarioError::new(
             key("release_altitude_km"),
-            format!(
-                "{r} is not below deploy_altitude_km = {}: the parachute would be cut away as it opens",
-                crate::units::m_to_km(h)
-            ),
+            "descent.release_not_below_deploy",
+            &[("release", &r), ("deploy", &crate::units::m_to_km(h))],
         ));
     }
     Ok(Parachute {
@@ -302,14 +295,17 @@ fn check_engine_can_sink(
     if matches!(engine.guidance, EngineLaw::Apollo(_)) && smallest_n > dry_weight_n {
         return Err(ScenarioError::new(
             "descent_engine.min_throttle",
-            format!(
-                "{}: the smallest thrust, {:.1} kN, is more than the dry vehicle's weight on {}, {:.1} kN: it could not descend at the end of the burn (allowed: min_throttle ≤ {:.3})",
-                engine.min_throttle,
-                smallest_n / 1e3,
-                planet.name,
-                dry_weight_n / 1e3,
-                dry_weight_n / engine.max_thrust_n
-            ),
+            "descent.engine_cannot_sink",
+            &[
+                ("min_throttle", &engine.min_throttle),
+                ("smallest", &format!("{:.1}", smallest_n / 1e3)),
+                ("planet", &planet.name),
+                ("weight", &format!("{:.1}", dry_weight_n / 1e3)),
+                (
+                    "max_min_throttle",
+                    &format!("{:.3}", dry_weight_n / engine.max_thrust_n),
+                ),
+            ],
         ));
     }
     Ok(())
@@ -327,13 +323,15 @@ fn canopy_area_m2(i: usize, f: &super::file::ParachuteFile) -> Result<f64, Scena
         (Some(_), Some(_)) => {
             return Err(ScenarioError::new(
                 key("area_m2"),
-                "give diameter_m or area_m2, not both",
+                "descent.diameter_and_area",
+                &[],
             ));
         }
         (None, None) => {
             return Err(ScenarioError::new(
                 key("diameter_m"),
-                "missing: the canopy's nominal diameter in m (or area_m2)",
+                "descent.missing_diameter",
+                &[],
             ));
         }
     };
@@ -392,7 +390,8 @@ fn deploy_trigger(
         ["deploy_after_previous_s"] if i == 0 => {
             return Err(ScenarioError::new(
                 key("deploy_after_previous_s"),
-                "the first parachute has no previous one: use deploy_time_s",
+                "descent.first_after_previous",
+                &[],
             ));
         }
         ["deploy_after_previous_s"] => {
@@ -404,16 +403,15 @@ fn deploy_trigger(
         [] => {
             return Err(ScenarioError::new(
                 key("deploy_mach"),
-                "missing: one deploy trigger (deploy_mach, deploy_dynamic_pressure_pa, deploy_altitude_km, deploy_time_s or deploy_after_previous_s)",
+                "descent.missing_deploy_trigger",
+                &[],
             ));
         }
         many => {
             return Err(ScenarioError::new(
                 key(many[1]),
-                format!(
-                    "a parachute has exactly one deploy trigger; found {}",
-                    many.join(" and ")
-                ),
+                "descent.too_many_deploy_triggers",
+                &[("found", &many.join(" and "))],
             ));
         }
     };

@@ -15,7 +15,8 @@ impl ScenarioFile {
         if runs == 0 || runs > MAX_RUNS as u64 {
             return Err(ScenarioError::new(
                 "dispersions.runs",
-                format!("{runs} is out of range: allowed [1, {MAX_RUNS}]"),
+                "out_of_range",
+                &[("value", &runs), ("range", &format!("[1, {MAX_RUNS}]"))],
             ));
         }
         let given: [(Parameter, Option<SpreadFile>); 12] = [
@@ -42,13 +43,15 @@ impl ScenarioFile {
                 (Some(_), Some(_)) => {
                     return Err(ScenarioError::new(
                         key,
-                        "give one distribution: { normal = σ } or { uniform = half-width }",
+                        "dispersions.two_distributions",
+                        &[],
                     ));
                 }
                 (None, None) => {
                     return Err(ScenarioError::new(
                         key,
-                        "missing: { normal = σ } or { uniform = half-width }",
+                        "dispersions.missing_distribution",
+                        &[],
                     ));
                 }
             };
@@ -71,11 +74,11 @@ fn check(key: &str, v: f64, p: Parameter) -> Result<f64, ScenarioError> {
     } else {
         Err(ScenarioError::new(
             key,
-            format!(
-                "{} is out of range: allowed [0, {}] (a spread is not negative)",
-                crate::params::number(v),
-                crate::params::number(max)
-            ),
+            "dispersions.spread_out_of_range",
+            &[
+                ("value", &crate::params::number(v)),
+                ("max", &crate::params::number(max)),
+            ],
         ))
     }
 }

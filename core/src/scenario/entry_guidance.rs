@@ -114,14 +114,19 @@ impl ScenarioFile {
         if model == PlanetModel::Flat {
             return Err(ScenarioError::new(
                 "target",
-                "a latitude and longitude on the sphere: it needs model = \"rotating\" or \"non-rotating\", not \"flat\"",
+                "guidance.target_on_flat_model",
+                &[],
             ));
         }
-        let lat = required("target.latitude_deg", t.latitude_deg, "latitude in degrees")?;
+        let lat = required(
+            "target.latitude_deg",
+            t.latitude_deg,
+            "guidance.missing_latitude",
+        )?;
         let lon = required(
             "target.longitude_deg",
             t.longitude_deg,
-            "longitude in degrees",
+            "guidance.missing_longitude",
         )?;
         let speed_m_s = match t.speed_km_s {
             Some(v) => Some(P::TARGET_SPEED.conversion.to_si(below_start_speed(
@@ -160,6 +165,7 @@ impl ScenarioFile {
             g.kind.as_deref().unwrap_or_default(),
             &ENTRY_GUIDANCE_KINDS,
         )?;
+        let kind_q = format!("{kind:?}");
         for (key, given) in [
             (
                 "guidance.pitch_over_altitude_km",
@@ -186,7 +192,8 @@ impl ScenarioFile {
             if given {
                 return Err(ScenarioError::new(
                     key,
-                    format!("applies to a launch vehicle's guidance, not to kind = {kind:?}"),
+                    "guidance.launch_key_on_entry",
+                    &[("kind", &kind_q)],
                 ));
             }
         }
@@ -194,9 +201,8 @@ impl ScenarioFile {
         if v.lift_to_drag == 0.0 {
             return Err(ScenarioError::new(
                 "guidance.kind",
-                format!(
-                    "{kind:?} steers the lift, and the vehicle has none (vehicle.lift_to_drag = 0): give it a lift-to-drag ratio or remove [guidance]"
-                ),
+                "guidance.vehicle_without_lift",
+                &[("kind", &kind_q)],
             ));
         }
         let file_vehicle = self.vehicle.clone().unwrap_or_default();
@@ -214,7 +220,8 @@ impl ScenarioFile {
             if given {
                 return Err(ScenarioError::new(
                     key,
-                    format!("the bank is flown by [guidance] kind = {kind:?}: remove {key}"),
+                    "guidance.bank_flown_by_guidance",
+                    &[("kind", &kind_q), ("key", &key)],
                 ));
             }
         }
@@ -236,17 +243,7 @@ impl ScenarioFile {
         };
         for (key, kinds) in KIND_KEYS {
             if given(key) && !kinds.contains(&kind) {
-                return Err(ScenarioError::new(
-                    key,
-                    format!(
-                        "applies to [guidance] kind = {}, not to kind = {kind:?}",
-                        kinds
-                            .iter()
-                            .map(|k| format!("{k:?}"))
-                            .collect::<Vec<_>>()
-                            .join(" or ")
-                    ),
-                ));
+                return Err(other_kind_error(key, kinds, &kind_q));
             }
         }
         let max_deceleration_m_s2 = match g.max_deceleration_g {
@@ -272,11 +269,10 @@ impl ScenarioFile {
                 let steering = self.steering(sc)?;
                 if kind == "msl" || kind == "apollo" {
                     if g.predictor_step_s.is_some() {
-                        return Err(ScenarioError::new(
+                        return Err(other_kind_error(
                             "guidance.predictor_step_s",
-                            format!(
-                                "applies to [guidance] kind = \"predictor-corrector\" or \"aerocapture\", not to kind = {kind:?}"
-                            ),
+                            &["predictor-corrector", "aerocapture"],
+                            &kind_q,
                         ));
                     }
                     return self
@@ -348,14 +344,12 @@ impl ScenarioFile {
         let target = sc.world.target.ok_or_else(|| {
             ScenarioError::new(
                 "target",
-                format!("missing block [target] (latitude_deg, longitude_deg, speed_km_s): kind = {kind:?} steers to it"),
+                "guidance.missing_target",
+                &[("kind", &format!("{kind:?}"))],
             )
         })?;
         let target_speed_m_s = target.speed_m_s.ok_or_else(|| {
-            ScenarioError::new(
-                "target.speed_km_s",
-                "missing: the guidance aims at the target when the speed falls to it (e.g. the parachute deploy)",
-            )
+            ScenarioError::new("target.speed_km_s", "guidance.missing_target_speed", &[])
         })?;
         let corridor = (
             si(
@@ -489,31 +483,79 @@ fn mean_cos_bank_below(t: &Trajectory, speed_m_s: f64) -> Option<f64> {
     (span > 0.0).then(|| sum / span)
 }
 
+/// The error of key `key` given with a `[guidance]` kind (`kind`, quoted) that does not read
+/// it: the kinds that read it.
+fn other_kind_error(key: &str, kinds: &[&str], kind: &str) -> ScenarioError {
+    let quoted: Vec<String> = kinds.iter().map(|k| format!("{k:?}")).collect();
+    match quoted.split_last() {
+        Some((last, rest)) if !rest.is_empty() => ScenarioError::new(
+            key,
+            "guidance.key_of_other_kinds",
+            &[
+                ("kind_a", &rest.join(" or ")),
+                ("kind_b", last),
+                ("kind", &kind),
+            ],
+        ),
+        _ => ScenarioError::new(
+            key,
+            "guidance.key_of_other_kind",
+            &[("kind_a", &quoted.join(" or ")), ("kind", &kind)],
+        ),
+    }
+}
+
+/// The messages of a target beyond the reachable footprint, by the shortest range the flight
+/// reaches (full lift down, banked short of it, none) and the longest (full lift up, none: it
+/// stops).
+const BEYOND_FOOTPRINT: [[&str; 2]; 3] = [
+    [
+        "guidance.beyond_footprint_lift_down",
+        "guidance.beyond_footprint_lift_down_up_stops",
+    ],
+    [
+        "guidance.beyond_footprint_banked",
+        "guidance.beyond_footprint_banked_up_stops",
+    ],
+    [
+        "guidance.beyond_footprint_no_bank",
+        "guidance.beyond_footprint_no_bank_up_stops",
+    ],
+];
+
 /// The error of a target no reference reaches: the target's range beside the shortest and the
 /// longest the flight reaches.
 fn unreachable_error(u: &Unreachable) -> ScenarioError {
-    let up = match &u.lift_up {
-        Ok(m) => format!("{:.1} km with full lift up", m_to_km(*m)),
-        Err(s) => format!("no range with full lift up (it stops with {})", s.id()),
-    };
-    let short = match u.shortest {
-        Some((m, bank)) if bank >= std::f64::consts::PI - 1e-12 => {
-            format!("{:.1} km with full lift down", m_to_km(m))
+    let km = |m: f64| format!("{:.1}", m_to_km(m));
+    let range = km(u.target_range_m);
+    let shortest = u
+        .shortest
+        .map(|(m, bank)| (km(m), bank, format!("{:.1}", rad_to_deg(bank))));
+    let up = u.lift_up.as_ref().map(|m| km(*m)).map_err(|s| s.id());
+    let mut vars: Vec<(&'static str, &dyn std::fmt::Display)> = vec![("range", &range)];
+    let short = match &shortest {
+        Some((m, bank, _)) if *bank >= std::f64::consts::PI - 1e-12 => {
+            vars.push(("short", m));
+            0
         }
-        Some((m, bank)) => format!(
-            "{:.1} km banked {:.1}° (steeper flights hit the ground before the target speed)",
-            m_to_km(m),
-            rad_to_deg(bank)
-        ),
-        None => "no range at any bank (every flight stops before the target speed)".into(),
+        Some((m, _, deg)) => {
+            vars.push(("short", m));
+            vars.push(("bank", deg));
+            1
+        }
+        None => 2,
     };
-    ScenarioError::new(
-        "target",
-        format!(
-            "beyond the reachable footprint: the target is {:.1} km from the start, and the flight reaches {short} and {up} (at the target speed)",
-            m_to_km(u.target_range_m),
-        ),
-    )
+    let long = match &up {
+        Ok(m) => {
+            vars.push(("up", m));
+            0
+        }
+        Err(stop) => {
+            vars.push(("stop", stop));
+            1
+        }
+    };
+    ScenarioError::new("target", BEYOND_FOOTPRINT[short][long], &vars)
 }
 
 /// Sets the guided bank of `sc`'s vehicle to the reference's pre-bank once the guidance is

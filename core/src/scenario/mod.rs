@@ -10,7 +10,9 @@ mod checks;
 mod descent;
 mod dispersions;
 mod entry_guidance;
+pub mod error;
 mod file;
+pub mod messages;
 mod presets;
 mod validate;
 mod vehicle_and_atmosphere;
@@ -18,6 +20,7 @@ mod vehicle_and_atmosphere;
 pub use checks::{
     DEFAULT_RTOL, MAX_INLINE_TABLE_ROWS, MAX_SCENARIO_BYTES, RTOL_RANGE, check_scenario_size,
 };
+pub use error::ScenarioError;
 pub use file::{
     AtmosphereFile, DescentEngineFile, DispersionsFile, GuidanceFile, IntegratorFile,
     ParachuteFile, ScenarioFile, SpreadFile, StageFile, StartFile, StopFile, VehicleFile,
@@ -32,29 +35,6 @@ use super::world::{PlanetModel, World};
 
 /// Reads a file named in a scenario (`atmosphere.file`) and returns its text, or why not.
 pub type FileReader<'a> = &'a dyn Fn(&str) -> Result<String, String>;
-
-/// A scenario error: which key, and what is wrong with it.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{key}: {message}")]
-pub struct ScenarioError {
-    /// Dotted key path, e.g. `vehicle.mass_kg` (or `scenario` for file-level problems).
-    pub key: String,
-    /// What is wrong, with the value and the allowed range.
-    pub message: String,
-    /// For a value out of its range: the value and the range as written (`[0, 90] deg`), so
-    /// that the app can say it in its language.
-    pub out_of_range: Option<(String, String)>,
-}
-
-impl ScenarioError {
-    pub(crate) fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            key: key.into(),
-            message: message.into(),
-            out_of_range: None,
-        }
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // The validated scenario.
@@ -189,9 +169,9 @@ pub fn parse_file(text: &str) -> Result<ScenarioFile, ScenarioError> {
                 .split_once("expected ")
                 .map(|(_, a)| a.trim_start_matches("one of ").replace('`', ""))
                 .unwrap_or_default();
-            return ScenarioError::new(key, format!("unknown key (allowed: {allowed})"));
+            return ScenarioError::new(key, "unknown_key", &[("allowed", &allowed)]);
         }
-        ScenarioError::new(key, msg)
+        ScenarioError::new(key, "invalid_value", &[("detail", &msg)])
     })
 }
 
@@ -200,18 +180,18 @@ fn one_line(s: &str) -> String {
 }
 
 fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
-    let at = e.span().map(|sp| {
-        let before = &text[..sp.start.min(text.len())];
-        let line = before.matches('\n').count() + 1;
-        let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-        format!(" (line {line}, column {col})")
-    });
-    ScenarioError::new(
-        "scenario",
-        format!(
-            "not valid TOML: {}{}",
-            one_line(e.message()),
-            at.unwrap_or_default()
-        ),
-    )
+    let detail = one_line(e.message());
+    match e.span() {
+        Some(sp) => {
+            let before = &text[..sp.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            ScenarioError::new(
+                "scenario",
+                "not_toml_at",
+                &[("detail", &detail), ("line", &line), ("column", &column)],
+            )
+        }
+        None => ScenarioError::new("scenario", "not_toml", &[("detail", &detail)]),
+    }
 }

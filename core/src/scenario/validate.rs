@@ -31,10 +31,11 @@ impl ScenarioFile {
         let planet: &Planet = planet::by_id(planet_id).ok_or_else(|| {
             ScenarioError::new(
                 "planet",
-                format!(
-                    "unknown planet {planet_id:?} (allowed: {})",
-                    planet::PLANETS.map(|p| p.id).join(", ")
-                ),
+                "start.unknown_planet",
+                &[
+                    ("planet", &format!("{planet_id:?}")),
+                    ("allowed", &planet::PLANETS.map(|p| p.id).join(", ")),
+                ],
             )
         })?;
         let model = match choice(
@@ -58,16 +59,14 @@ impl ScenarioFile {
         };
         let atmosphere = self.atmosphere(planet, read_file)?;
 
-        let st = self.start.as_ref().ok_or_else(|| {
-            ScenarioError::new(
-                "start",
-                "missing block [start] (altitude_km, speed_km_s, flight_path_deg, …)",
-            )
-        })?;
+        let st = self
+            .start
+            .as_ref()
+            .ok_or_else(|| ScenarioError::new("start", "start.missing_block", &[]))?;
         let alt_km = P::START_ALTITUDE.check(required(
             "start.altitude_km",
             st.altitude_km,
-            "start altitude in km",
+            "start.missing_altitude",
         )?)?;
         let approach = match choice(
             "start.from",
@@ -84,10 +83,7 @@ impl ScenarioFile {
                     ),
                 ] {
                     if given {
-                        return Err(ScenarioError::new(
-                            key,
-                            "applies to an approach: add from = \"approach\" to [start], or remove it",
-                        ));
+                        return Err(ScenarioError::new(key, "start.applies_to_approach", &[]));
                     }
                 }
                 None
@@ -97,11 +93,7 @@ impl ScenarioFile {
             P::START_SPEED.key,
             match approach {
                 Some((v, _)) => v,
-                None => required(
-                    "start.speed_km_s",
-                    st.speed_km_s,
-                    "planet-relative speed in km/s",
-                )?,
+                None => required("start.speed_km_s", st.speed_km_s, "start.missing_speed")?,
             },
             P::start_speed_range(self.stages.is_some()),
             P::START_SPEED.unit,
@@ -111,7 +103,7 @@ impl ScenarioFile {
             None => required(
                 "start.flight_path_deg",
                 st.flight_path_deg,
-                "flight-path angle in degrees",
+                "start.missing_flight_path",
             )?,
         })?;
         let heading_deg = P::START_HEADING.check(st.heading_deg.unwrap_or(90.0))?;
@@ -138,7 +130,8 @@ impl ScenarioFile {
         if speed_km_s == 0.0 && gamma_deg <= 0.0 {
             return Err(ScenarioError::new(
                 "start.flight_path_deg",
-                format!("{gamma_deg} from rest: a launch starts upwards, allowed (0, 90] deg"),
+                "start.launch_not_upwards",
+                &[("value", &gamma_deg)],
             ));
         }
         let ascent = self.ascent(&super::ascent::AscentContext {
@@ -201,7 +194,8 @@ impl ScenarioFile {
             if rel.speed_m_s < 1.0 {
                 return Err(ScenarioError::new(
                     "start.speed_km_s",
-                    "the inertial velocity equals the planet's surface velocity: the planet-relative speed is below 1 m/s",
+                    "start.inertial_speed_too_low",
+                    &[],
                 ));
             }
             start.speed_m_s = rel.speed_m_s;
@@ -261,7 +255,8 @@ impl ScenarioFile {
         if !(1..=100_000_000).contains(&max_steps) {
             return Err(ScenarioError::new(
                 "stop.max_steps",
-                format!("{max_steps} is out of range: allowed [1, 100000000]"),
+                "out_of_range",
+                &[("value", &max_steps), ("range", &"[1, 100000000]")],
             ));
         }
         Ok(StopConditions {
@@ -298,7 +293,8 @@ impl ScenarioFile {
             if i.rtol.is_some() {
                 return Err(ScenarioError::new(
                     "integrator.rtol",
-                    "does not apply to method = \"rk4\" (a fixed step: set step_s)",
+                    "start.rtol_not_for_rk4",
+                    &[],
                 ));
             }
             Method::Rk4 {

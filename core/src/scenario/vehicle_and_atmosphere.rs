@@ -36,7 +36,8 @@ impl ScenarioFile {
             match given.iter().find(|(k, set)| *set && !allowed.contains(k)) {
                 Some((k, _)) => Err(ScenarioError::new(
                     format!("atmosphere.{k}"),
-                    format!("does not apply to kind = {kind:?}"),
+                    "vehicle.atmosphere_key_not_for_kind",
+                    &[("kind", &format!("{kind:?}"))],
                 )),
                 None => Ok(()),
             }
@@ -51,10 +52,8 @@ impl ScenarioFile {
                 if planet.id != "earth" {
                     return Err(ScenarioError::new(
                         "atmosphere.kind",
-                        format!(
-                            "\"us76\" is Earth's atmosphere, not {}'s (allowed for {}: none, exponential, table)",
-                            planet.name, planet.name
-                        ),
+                        "vehicle.us76_only_earth",
+                        &[("planet", &planet.name)],
                     ));
                 }
                 Atmosphere::Us76
@@ -66,10 +65,8 @@ impl ScenarioFile {
                 {
                     return Err(ScenarioError::new(
                         "atmosphere.surface_density_kg_m3",
-                        format!(
-                            "{} has no default atmosphere: give surface_density_kg_m3 and scale_height_km",
-                            planet.name
-                        ),
+                        "vehicle.no_default_atmosphere",
+                        &[("planet", &planet.name)],
                     ));
                 }
                 let rho0 = P::ATMOSPHERE_SURFACE_DENSITY.check(
@@ -99,22 +96,27 @@ impl ScenarioFile {
                     (Some(_), Some(_)) => {
                         return Err(ScenarioError::new(
                             "atmosphere.file",
-                            "give either table or file, not both",
+                            "vehicle.atmosphere_table_and_file",
+                            &[],
                         ));
                     }
                     (None, Some(path)) => {
                         let reader = read_file.ok_or_else(|| {
                             ScenarioError::new(
                                 "atmosphere.file",
-                                "files cannot be read here; use a built-in table",
+                                "vehicle.atmosphere_files_not_readable",
+                                &[],
                             )
                         })?;
-                        let text = reader(path).map_err(|e| {
-                            ScenarioError::new("atmosphere.file", format!("{path:?}: {e}"))
-                        })?;
-                        AtmosphereTable::parse(&text).map_err(|e| {
-                            ScenarioError::new("atmosphere.file", format!("{path:?}: {e}"))
-                        })?
+                        let file_error = |e: &dyn std::fmt::Display| {
+                            ScenarioError::new(
+                                "atmosphere.file",
+                                "vehicle.atmosphere_file_error",
+                                &[("path", &format!("{path:?}")), ("detail", e)],
+                            )
+                        };
+                        let text = reader(path).map_err(|e| file_error(&e))?;
+                        AtmosphereTable::parse(&text).map_err(|e| file_error(&e))?
                     }
                     (t, None) => {
                         let default = match planet.id {
@@ -125,10 +127,8 @@ impl ScenarioFile {
                             _ => {
                                 return Err(ScenarioError::new(
                                     "atmosphere.table",
-                                    format!(
-                                        "{} has no built-in table (allowed kinds: none, exponential)",
-                                        planet.name
-                                    ),
+                                    "vehicle.no_builtin_table",
+                                    &[("planet", &planet.name)],
                                 ));
                             }
                         };
@@ -136,10 +136,11 @@ impl ScenarioFile {
                         builtin_table(name).ok_or_else(|| {
                             ScenarioError::new(
                                 "atmosphere.table",
-                                format!(
-                                    "unknown table {name:?} (allowed: {})",
-                                    crate::atmosphere::BUILTIN_TABLES.join(", ")
-                                ),
+                                "vehicle.unknown_atmosphere_table",
+                                &[
+                                    ("name", &format!("{name:?}")),
+                                    ("allowed", &crate::atmosphere::BUILTIN_TABLES.join(", ")),
+                                ],
                             )
                         })?
                     }
@@ -152,21 +153,24 @@ impl ScenarioFile {
     /// The vehicle; `stages_mass_kg` is a launch vehicle's lift-off mass, which stands in for
     /// `mass_kg` (already checked against it).
     pub(super) fn vehicle(&self, stages_mass_kg: Option<f64>) -> Result<Vehicle, ScenarioError> {
-        let v = self.vehicle.as_ref().ok_or_else(|| {
-            ScenarioError::new(
-                "vehicle",
-                "missing block [vehicle] (mass_kg, reference_area_m2, drag_coefficient, …)",
-            )
-        })?;
+        let v = self
+            .vehicle
+            .as_ref()
+            .ok_or_else(|| ScenarioError::new("vehicle", "vehicle.missing_block", &[]))?;
         let mass = match stages_mass_kg {
             Some(m) => m,
-            None => P::VEHICLE_MASS.check(required("vehicle.mass_kg", v.mass_kg, "mass in kg")?)?,
+            None => P::VEHICLE_MASS.check(required(
+                "vehicle.mass_kg",
+                v.mass_kg,
+                "vehicle.missing_mass",
+            )?)?,
         };
         let area = match (v.reference_area_m2, v.diameter_m) {
             (Some(_), Some(_)) => {
                 return Err(ScenarioError::new(
                     "vehicle.diameter_m",
-                    "give either reference_area_m2 or diameter_m, not both",
+                    "vehicle.area_and_diameter",
+                    &[],
                 ));
             }
             (Some(a), None) => Some(P::VEHICLE_REFERENCE_AREA.check(a)?),
@@ -183,7 +187,8 @@ impl ScenarioFile {
         if given.iter().filter(|g| **g).count() > 1 {
             return Err(ScenarioError::new(
                 "vehicle.drag_coefficient",
-                "give one of drag_coefficient, ballistic_coefficient_kg_m2, drag_mach_table",
+                "vehicle.drag_given_twice",
+                &[],
             ));
         }
         let (area, drag) = if let Some(beta) = v.ballistic_coefficient_kg_m2 {
@@ -196,7 +201,8 @@ impl ScenarioFile {
             let s = area.ok_or_else(|| {
                 ScenarioError::new(
                     "vehicle.reference_area_m2",
-                    "missing: reference area in m2 (or diameter_m, or ballistic_coefficient_kg_m2)",
+                    "vehicle.missing_reference_area",
+                    &[],
                 )
             })?;
             let drag = if let Some(t) = &v.drag_mach_table {
@@ -206,15 +212,18 @@ impl ScenarioFile {
                     &P::VEHICLE_DRAG_MACH_TABLE_MACH,
                     &P::VEHICLE_DRAG_MACH_TABLE_DRAG_COEFFICIENT,
                 )?;
-                Drag::MachTable(
-                    Schedule::new(&pts)
-                        .map_err(|e| ScenarioError::new("vehicle.drag_mach_table", e))?,
-                )
+                Drag::MachTable(Schedule::new(&pts).map_err(|e| {
+                    ScenarioError::new(
+                        "vehicle.drag_mach_table",
+                        "invalid_value",
+                        &[("detail", &e)],
+                    )
+                })?)
             } else {
                 let cd = required(
                     "vehicle.drag_coefficient",
                     v.drag_coefficient,
-                    "drag coefficient (or ballistic_coefficient_kg_m2, or drag_mach_table)",
+                    "vehicle.missing_drag_coefficient",
                 )?;
                 Drag::Constant(P::VEHICLE_DRAG_COEFFICIENT.check(cd)?)
             };
@@ -229,7 +238,8 @@ impl ScenarioFile {
         if bank_given.iter().filter(|g| **g).count() > 1 {
             return Err(ScenarioError::new(
                 "vehicle.bank_deg",
-                "give one of bank_deg, bank_schedule_time, bank_schedule_speed",
+                "vehicle.bank_given_twice",
+                &[],
             ));
         }
         let to_rad = |pts: Vec<(f64, f64)>, x_si: f64| -> Vec<(f64, f64)> {
@@ -244,10 +254,13 @@ impl ScenarioFile {
                 &P::VEHICLE_BANK_SCHEDULE_TIME,
                 &P::VEHICLE_BANK,
             )?;
-            Bank::ByTime(
-                Schedule::new(&to_rad(pts, 1.0))
-                    .map_err(|e| ScenarioError::new("vehicle.bank_schedule_time", e))?,
-            )
+            Bank::ByTime(Schedule::new(&to_rad(pts, 1.0)).map_err(|e| {
+                ScenarioError::new(
+                    "vehicle.bank_schedule_time",
+                    "invalid_value",
+                    &[("detail", &e)],
+                )
+            })?)
         } else if let Some(t) = &v.bank_schedule_speed {
             let pts = schedule(
                 "vehicle.bank_schedule_speed",
@@ -255,10 +268,13 @@ impl ScenarioFile {
                 &P::VEHICLE_BANK_SCHEDULE_SPEED,
                 &P::VEHICLE_BANK,
             )?;
-            Bank::BySpeed(
-                Schedule::new(&to_rad(pts, 1000.0))
-                    .map_err(|e| ScenarioError::new("vehicle.bank_schedule_speed", e))?,
-            )
+            Bank::BySpeed(Schedule::new(&to_rad(pts, 1000.0)).map_err(|e| {
+                ScenarioError::new(
+                    "vehicle.bank_schedule_speed",
+                    "invalid_value",
+                    &[("detail", &e)],
+                )
+            })?)
         } else {
             Bank::Constant(deg_to_rad(
                 P::VEHICLE_BANK.check(v.bank_deg.unwrap_or(0.0))?,

@@ -117,7 +117,7 @@ fn a_target_alone_changes_no_trajectory() {
 
 fn error_of(text: &str) -> (String, String) {
     let e = Scenario::from_toml(text, None).unwrap_err();
-    (e.key, e.message)
+    (e.key.clone(), e.message())
 }
 
 #[test]

@@ -19,7 +19,7 @@ fn pc_toml() -> String {
 
 fn error_of(text: &str) -> (String, String) {
     let e = Scenario::from_toml(text, None).unwrap_err();
-    (e.key, e.message)
+    (e.key.clone(), e.message())
 }
 
 #[test]

@@ -27,37 +27,41 @@ impl ScenarioFile {
         if sc.world.model == PlanetModel::Flat {
             return Err(ScenarioError::new(
                 "guidance.kind",
-                "\"aerocapture\" flies to an orbit, and the flat model has none: use model = \"rotating\" or \"non-rotating\"",
+                "guidance.aerocapture_on_flat_model",
+                &[],
             ));
         }
         if sc.start.flight_path_rad >= 0.0 {
             return Err(ScenarioError::new(
                 "start.flight_path_deg",
-                "an aerocapture starts descending into the atmosphere: allowed (-90, 0) deg",
+                "guidance.aerocapture_not_descending",
+                &[],
             ));
         }
         if !sc.stop.skip_out {
             return Err(ScenarioError::new(
                 "stop.skip_out",
-                "an aerocapture ends where it leaves the atmosphere: remove skip_out = false",
+                "guidance.aerocapture_without_skip_out",
+                &[],
             ));
         }
         let apo = required(
             P::GUIDANCE_TARGET_APOAPSIS.key,
             g.target_apoapsis_km,
-            "the target apoapsis altitude in km",
+            "guidance.missing_target_apoapsis",
         )?;
         let peri = required(
             P::GUIDANCE_TARGET_PERIAPSIS.key,
             g.target_periapsis_km,
-            "the periapsis altitude in km that the burn at the first apoapsis raises the orbit to",
+            "guidance.missing_target_periapsis",
         )?;
         let target_apoapsis_m = si(&P::GUIDANCE_TARGET_APOAPSIS, Some(apo), apo)?;
         let target_periapsis_m = si(&P::GUIDANCE_TARGET_PERIAPSIS, Some(peri), peri)?;
         if target_periapsis_m > target_apoapsis_m {
             return Err(ScenarioError::new(
                 P::GUIDANCE_TARGET_PERIAPSIS.key,
-                format!("{peri} km is above the target apoapsis: allowed (0, {apo}] km"),
+                "guidance.periapsis_above_apoapsis",
+                &[("peri", &peri), ("apo", &apo)],
             ));
         }
         Ok(ApoapsisControl {
