@@ -1,7 +1,7 @@
 //! The languages: one table of user-facing strings per language (`i18n/en.toml`,
 //! `i18n/it.toml`): the app's (`[app]`, keys without a prefix), the figure's (`[figure]`, keys
-//! `figure.…`) and the core's (`[core]`, keys `core.…`); the lessons' strings are in the same
-//! files, for the web build. The app's language is chosen in its menu or by the URL (`lang=it`);
+//! `figure.…`) and the core's (`[core]`, keys `core.…`); the lessons' strings are in
+//! `i18n/lessons/`, for the lessons' build (the page's wasm does not carry them). The app's language is chosen in its menu or by the URL (`lang=it`);
 //! the command line writes English. A string missing from a language falls back to English;
 //! English has them all (the tests check it).
 
@@ -157,4 +157,13 @@ pub fn translate<'a>(
 /// The source text of a language's table (`i18n/<id>.toml`), for the tests and tools.
 pub fn source_of(lang: Lang) -> &'static str {
     lang.source()
+}
+
+/// The source text of a language's lessons (`i18n/lessons/<id>.toml`: the pages' words, which
+/// the app does not show), for the tests; only what calls it carries it (the page does not).
+pub fn lessons_source_of(lang: Lang) -> &'static str {
+    match lang {
+        Lang::En => include_str!("../i18n/lessons/en.toml"),
+        Lang::It => include_str!("../i18n/lessons/it.toml"),
+    }
 }

@@ -6,6 +6,7 @@
 pub mod about;
 pub mod analysis;
 pub mod ascent_panel;
+pub mod corridor;
 pub mod descent_panel;
 pub mod equations;
 pub mod page_api;

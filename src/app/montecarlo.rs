@@ -158,6 +158,8 @@ impl AppState {
             mc: MonteCarlo::new(&self.scenario.open_loop(), d.clone()),
             results: Vec::new(),
         });
+        // One analysis at a time: the corridor goes.
+        self.corridor = None;
         self.monte_carlo = Some(McRun {
             mc: MonteCarlo::new(&self.scenario, d),
             results: Vec::new(),

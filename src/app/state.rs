@@ -120,6 +120,10 @@ pub struct AppState {
     pub monte_carlo_runs: usize,
     /// Whether the next Monte Carlo of a guided scenario also flies its draws open loop.
     pub monte_carlo_open_loop: bool,
+    /// An aerocapture corridor of the current scenario, in progress or done.
+    pub corridor: Option<super::corridor::CorridorRun>,
+    /// What the next corridor asks for (the panel's fields).
+    pub corridor_request: super::corridor::CorridorRequest,
 }
 
 impl AppState {
@@ -176,7 +180,12 @@ impl AppState {
             monte_carlo: None,
             monte_carlo_runs: 500,
             monte_carlo_open_loop: false,
+            corridor: None,
+            corridor_request: Default::default(),
         };
+        s.corridor_request.apoapsis_km = s
+            .guidance_apoapsis_km()
+            .unwrap_or(super::corridor::DEFAULT_APOAPSIS_KM);
         s.resimulate(false);
         s
     }
@@ -228,6 +237,9 @@ impl AppState {
         self.model = sc.world.model;
         self.inputs = inputs_of(&sc);
         self.camera_follows = true;
+        self.corridor_request.apoapsis_km = self
+            .guidance_apoapsis_km()
+            .unwrap_or(super::corridor::DEFAULT_APOAPSIS_KM);
         self.resimulate(false);
         Ok(())
     }
@@ -248,8 +260,9 @@ impl AppState {
     pub fn resimulate(&mut self, dragging: bool) {
         let t0 = Instant::now();
         self.runs += 1;
-        // A new run leaves the Monte Carlo of the old one.
+        // A new run leaves the Monte Carlo and the corridor of the old one.
         self.monte_carlo = None;
+        self.corridor = None;
         // A guided preset's reference is its flight computer's load: designed once for the
         // preset, flown whatever the student changes (and nothing is designed per frame); a
         // moved target is a new load, designed for it.
@@ -339,6 +352,26 @@ impl AppState {
         self.base_scenario.world.entry_guidance.is_some()
     }
 
+    /// Whether an analysis of many runs is under way: a Monte Carlo or a corridor (the page
+    /// flies either between frames).
+    pub fn analysis_under_way(&self) -> bool {
+        self.monte_carlo_under_way() || self.corridor_under_way()
+    }
+
+    /// Whether an analysis was started (under way or done).
+    pub fn analysis_started(&self) -> bool {
+        self.monte_carlo.is_some() || self.corridor.is_some()
+    }
+
+    /// Flies the analysis under way for up to `budget_ms`. Returns whether work remains.
+    pub fn step_analysis(&mut self, budget_ms: f64) -> bool {
+        if self.monte_carlo_under_way() {
+            self.step_monte_carlo(budget_ms)
+        } else {
+            self.step_corridor(budget_ms)
+        }
+    }
+
     /// The plots on screen: the chosen ones, or the run's defaults.
     pub fn effective_plots(&self) -> Vec<PlotKind> {
         if self.plots.is_empty() {
@@ -356,6 +389,10 @@ impl AppState {
 
     /// Rebuilds the figure from the runs (after a change of runs, overlays or theme).
     pub fn rebuild_figure(&mut self) {
+        if let Some(f) = self.corridor_figure() {
+            self.figure = f;
+            return;
+        }
         if let Some(f) = self.monte_carlo_figure() {
             self.figure = f;
             return;

@@ -45,7 +45,7 @@ pub trait Platform {
     /// [`Platform::take_import`]).
     #[cfg(target_arch = "wasm32")]
     fn accept_dropped(&mut self, _name: String, _file: egui::DroppedFileHandle) {}
-    /// Whether the platform flies a Monte Carlo between frames itself (the page, paced by
+    /// Whether the platform flies a Monte Carlo or a corridor between frames itself (the page, paced by
     /// [`super::montecarlo::BetweenFrames`]); otherwise the app flies a slice in each frame.
     fn flies_monte_carlo_between_frames(&self) -> bool {
         false
@@ -91,7 +91,7 @@ pub fn app_ui(
     ui.ctx().set_visuals(theme.visuals());
     st.advance(dt_s);
     let in_frame = !platform.flies_monte_carlo_between_frames();
-    if st.playing || (in_frame && st.step_monte_carlo(super::montecarlo::slice_ms(dt_s))) {
+    if st.playing || (in_frame && st.step_analysis(super::montecarlo::slice_ms(dt_s))) {
         ui.ctx().request_repaint();
     }
     handle_imports(ui, st, us, platform);
@@ -375,6 +375,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
         st.resimulate(dragging);
     }
     super::montecarlo::monte_carlo_panel(ui, st);
+    super::corridor::corridor_panel(ui, st);
     for n in st.notices.iter().chain(&st.run_notice) {
         ui.colored_label(Color32::from_rgb(190, 120, 0), n);
     }

@@ -14,7 +14,7 @@ use crate::sim::scenario::{PRESETS, preset};
 use crate::sim::world::PlanetModel;
 
 /// Keys other than the inputs.
-const OTHER_KEYS: [&str; 21] = [
+const OTHER_KEYS: [&str; 24] = [
     "preset",
     "lang",
     "controls",
@@ -31,6 +31,9 @@ const OTHER_KEYS: [&str; 21] = [
     "time",
     "mc",
     "mc_open_loop",
+    "corridor",
+    "corridor_bracket",
+    "corridor_beta",
     "camera",
     "colour",
     "exaggeration",
@@ -108,6 +111,7 @@ pub fn state_from_query(query: &str) -> AppState {
     };
     let mut time = None;
     let mut monte_carlo = None;
+    let mut corridor: Option<super::corridor::CorridorRequest> = None;
     for (k, v) in &kv {
         let bad = |what: &str| {
             trf(
@@ -171,6 +175,22 @@ pub fn state_from_query(query: &str) -> AppState {
                     "notice.runs",
                     &[("max", &super::montecarlo::MAX_APP_RUNS)],
                 ))),
+            },
+            "corridor" => match v.parse::<f64>() {
+                Ok(km) if km.is_finite() => {
+                    corridor.get_or_insert(s.corridor_request).apoapsis_km = km;
+                }
+                _ => notices.push(bad(tr(lang, "notice.not_a_number"))),
+            },
+            "corridor_bracket" => match parse_pair(v) {
+                Some(b) => corridor.get_or_insert(s.corridor_request).bracket_deg = b,
+                None => notices.push(bad(tr(lang, "notice.corridor_bracket"))),
+            },
+            "corridor_beta" => match v.parse::<f64>() {
+                Ok(r) if r.is_finite() => {
+                    corridor.get_or_insert(s.corridor_request).beta_ratio = r;
+                }
+                _ => notices.push(bad(tr(lang, "notice.not_a_number"))),
             },
             "mc_open_loop" => match v.as_str() {
                 _ if !s.has_entry_guidance() => {
@@ -253,6 +273,16 @@ pub fn state_from_query(query: &str) -> AppState {
         // Started here, flown a slice per frame by the app.
         s.monte_carlo_runs = n;
         s.start_monte_carlo(n);
+    }
+    if let Some(req) = corridor {
+        // Started here (a request out of range is refused on the panel, with its range).
+        if let Err(e) = req.check(lang) {
+            notices.push(trf(lang, "notice.refused", &[("error", &e)]));
+        } else if !s.corridor_applies() {
+            notices.push(tr(lang, "notice.corridor_flat").to_string());
+        } else {
+            s.start_corridor(req);
+        }
     }
     if let Some(t) = time {
         s.set_time(t);
@@ -369,6 +399,20 @@ pub fn query_of(s: &AppState) -> String {
     if let Some((lat, lon)) = s.target_deg {
         parts.push(format!("target={},{}", trim(lat), trim(lon)));
     }
+    if let Some(r) = &s.corridor {
+        let d = super::corridor::CorridorRequest::default();
+        parts.push(format!("corridor={}", trim(r.request.apoapsis_km)));
+        if r.request.bracket_deg != d.bracket_deg {
+            let (a, b) = r.request.bracket_deg;
+            parts.push(format!("corridor_bracket={},{}", trim(a), trim(b)));
+        }
+        if matches!(
+            r.mode,
+            crate::sim::aerocapture::CorridorMode::DragModulation { .. }
+        ) {
+            parts.push(format!("corridor_beta={}", trim(r.request.beta_ratio)));
+        }
+    }
     if let Some(r) = &s.monte_carlo {
         parts.push(format!("mc={}", r.mc.dispersions.runs));
         if r.open_loop.is_some() {
@@ -383,4 +427,11 @@ fn trim(v: f64) -> String {
     let s = format!("{v:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// `A,B` as two finite numbers.
+fn parse_pair(v: &str) -> Option<(f64, f64)> {
+    let (a, b) = v.split_once(',')?;
+    let (a, b) = (a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?);
+    (a.is_finite() && b.is_finite()).then_some((a, b))
 }

@@ -9,16 +9,9 @@ use super::figure::{Figure, FigureOptions};
 use super::plots::{PlotKind, PlotSpec};
 use super::{Theme, View};
 use crate::i18n::{Lang, tr, trf};
-use crate::sim::aerocapture::{Corridor, CorridorMode, sweep};
+use crate::sim::aerocapture::{Corridor, CorridorMode, CorridorSweep};
 use crate::sim::scenario::Scenario;
-use crate::sim::units::{deg_to_rad, m_to_km, rad_to_deg};
-
-/// Entry angles sampled across the bracket for the peak-g curves.
-const SWEEP_POINTS: usize = 41;
-/// Entry angles sampled about the corridor for the apoapsis curves.
-const WINDOW_POINTS: usize = 81;
-/// Entry angles sampled within 0.15° of each limit.
-const LIMIT_POINTS: usize = 41;
+use crate::sim::units::{m_to_km, rad_to_deg};
 
 /// What a corridor plot draws (degrees on x).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -46,7 +39,9 @@ pub fn draw_corridor(p: &mut PlotUi<'_>, d: &CorridorPlotData, theme: &Theme, la
             PlotPoints::from(vec![[lo, y0], [hi, y0], [hi, y1], [lo, y1]]),
         )
         .fill_color(theme.curves[2].gamma_multiply(0.18))
-        .stroke(egui::Stroke::NONE),
+        // No outline, but the band's colour for its legend entry (egui_plot's legend takes
+        // the stroke's colour, and picks one of its own for a colourless stroke).
+        .stroke(egui::Stroke::new(0.0, theme.curves[2])),
     );
     for x in [lo, hi] {
         p.vline(
@@ -81,7 +76,8 @@ pub fn draw_corridor(p: &mut PlotUi<'_>, d: &CorridorPlotData, theme: &Theme, la
 }
 
 impl Figure {
-    /// The corridor's figure of `base` (its found corridor `c`, searched in `bracket_rad`).
+    /// The corridor's figure of `base` (its found corridor `c`, searched in `bracket_rad`):
+    /// its sweep flown at once (the app flies it in slices and calls [`Figure::corridor_of`]).
     pub fn corridor(
         base: &Scenario,
         c: &Corridor,
@@ -89,35 +85,20 @@ impl Figure {
         theme: Theme,
         lang: Lang,
     ) -> Figure {
-        let (steep, shallow) = bracket_rad;
-        // The apoapsis turns from no exit to an escape within a fraction of a degree about each
-        // limit: sampled densely there (a window of the corridor and a width either side, at
-        // least 0.5°), and over the whole bracket for the peak g.
-        let (over_rad, under_rad) = (c.overshoot.flight_path_rad, c.undershoot.flight_path_rad);
-        let margin = c.width_rad().abs().max(deg_to_rad(0.5));
-        let window = (
-            (under_rad.min(over_rad) - margin).max(steep),
-            (under_rad.max(over_rad) + margin).min(shallow),
-        );
-        let spread = |(a, b): (f64, f64), n: usize| -> Vec<f64> {
-            (0..n)
-                .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
-                .collect()
-        };
-        let mut angles = spread(bracket_rad, SWEEP_POINTS);
-        angles.extend(spread(window, WINDOW_POINTS));
-        // And closer still about each limit, where a lift-down pass goes from staying in to
-        // escaping within a tenth of a degree.
-        for l in [over_rad, under_rad] {
-            let d = deg_to_rad(0.15);
-            angles.extend(spread(
-                ((l - d).max(steep), (l + d).min(shallow)),
-                LIMIT_POINTS,
-            ));
+        let mut s = CorridorSweep::new(base, c, bracket_rad);
+        while !s.done() {
+            s.step();
         }
-        angles.extend([over_rad, under_rad]);
-        angles.sort_by(f64::total_cmp);
-        angles.dedup();
+        Figure::corridor_of(&base.name, &s, theme, lang)
+    }
+
+    /// The corridor's figure from its flown sweep `s` (of the scenario named `name`): the exit
+    /// apoapsis about the corridor and the peak g across the bracket, for both limits'
+    /// configurations, and the two limit passes' plots.
+    pub fn corridor_of(name: &str, s: &CorridorSweep, theme: Theme, lang: Lang) -> Figure {
+        let c = &s.corridor;
+        let (steep, shallow) = s.bracket_rad;
+        let window = s.window_rad;
         let in_window = |x: f64| (window.0..=window.1).contains(&x);
         let (over_label, under_label) = match c.mode {
             CorridorMode::Lift => (
@@ -134,12 +115,10 @@ impl Figure {
         let top = 3.0 * target_km;
         let mut apo = Vec::new();
         let mut peak_g = Vec::new();
-        let mut limit_runs = Vec::new();
-        for (overshoot, label) in [(true, &over_label), (false, &under_label)] {
-            let passes = sweep(base, c.mode, overshoot, &angles);
-            let mut a = Vec::with_capacity(passes.len());
-            let mut g = Vec::with_capacity(passes.len());
-            for (pass, _) in &passes {
+        for (k, label) in [&over_label, &under_label].into_iter().enumerate() {
+            let mut a = Vec::with_capacity(s.passes[k].len());
+            let mut g = Vec::with_capacity(s.passes[k].len());
+            for pass in &s.passes[k] {
                 let x = rad_to_deg(pass.flight_path_rad);
                 let y = m_to_km(pass.exit.apoapsis_m());
                 if in_window(pass.flight_path_rad) {
@@ -156,13 +135,6 @@ impl Figure {
             }
             apo.push((label.clone(), a));
             peak_g.push((label.clone(), g));
-            let limit = if overshoot {
-                &c.overshoot
-            } else {
-                &c.undershoot
-            };
-            let run = sweep(base, c.mode, overshoot, &[limit.flight_path_rad]);
-            limit_runs.push(run.into_iter().next().map(|(_, t)| t));
         }
         let limits = (
             rad_to_deg(c.overshoot.flight_path_rad),
@@ -177,13 +149,12 @@ impl Figure {
             lang,
             ..Default::default()
         };
-        let (Some(under), Some(over)) = (limit_runs.pop().flatten(), limit_runs.pop().flatten())
-        else {
-            unreachable!("one sweep angle gives one pass");
+        let [Some(over), Some(under)] = &s.limit_runs else {
+            unreachable!("a corridor figure is drawn from a finished sweep");
         };
         let mut fig = Figure::with_options(
-            &under,
-            &[(format!("{over_label} ({:.3}°)", limits.0), &over)],
+            under,
+            &[(format!("{over_label} ({:.3}°)", limits.0), over)],
             None,
             View::Plots,
             theme,
@@ -212,6 +183,7 @@ impl Figure {
             mc: None,
             corridor: Some(data),
             points_cache: Default::default(),
+            title: None,
         };
         let width = rad_to_deg(c.width_rad());
         let mut plots = vec![
@@ -262,7 +234,7 @@ impl Figure {
         ];
         plots.append(&mut fig.plots);
         fig.plots = plots;
-        fig.title = trf(lang, "figure.corridor.title", &[("name", &base.name)]);
+        fig.title = trf(lang, "figure.corridor.title", &[("name", &name)]);
         fig.summary = trf(
             lang,
             "figure.corridor.summary",

@@ -187,6 +187,7 @@ impl<'a> RunPlots<'a> {
             mc: None,
             corridor: None,
             points_cache: Default::default(),
+            title: None,
         }
     }
 

@@ -132,6 +132,15 @@ impl Figure {
                 );
             }
         }
+        // Beside the two footprints, why they differ: the guided runs' bank histories, each its
+        // own answer to its dispersions, about the one schedule every open-loop run flies.
+        if let Some(i) = fig
+            .plots
+            .iter()
+            .position(|p| p.kind == PlotKind::McHeatLoad)
+        {
+            fig.plots[i] = bank_histories(nominal, faint, theme, lang);
+        }
         fig.title = trf(
             lang,
             "figure.mc.title_compared",
@@ -241,6 +250,7 @@ fn mc_spec(
         mc: Some(data),
         corridor: None,
         points_cache: Default::default(),
+        title: None,
     }
 }
 
@@ -404,4 +414,59 @@ fn ellipse_text(
             (last.0, &last.1),
         ],
     )
+}
+
+/// The bank plot of a guided Monte Carlo beside its open loop: the `faint` guided runs' bank
+/// histories, faint, and on top the nominal's, which is the schedule every open-loop run flies.
+fn bank_histories(
+    nominal: &Trajectory,
+    faint: &[Trajectory],
+    theme: Theme,
+    lang: Lang,
+) -> PlotSpec {
+    let guided = tr(lang, "figure.mc.guided_banks");
+    let overlays: Vec<(String, &Trajectory)> = faint
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            (
+                if i == 0 {
+                    guided.to_string()
+                } else {
+                    String::new()
+                },
+                t,
+            )
+        })
+        .collect();
+    let options = super::figure::FigureOptions {
+        plots: vec![PlotKind::Bank],
+        lang,
+        ..Default::default()
+    };
+    let fig = Figure::with_options(nominal, &overlays, None, View::Plots, theme, &options);
+    let mut spec = fig
+        .plots
+        .into_iter()
+        .next()
+        .expect("the bank plot asked for");
+    // The bank flown only: no commanded companions.
+    spec.curves
+        .retain(|c| c.series == super::plots::Series::Quantity);
+    let faint_colour = theme.curves[0].gamma_multiply(0.35);
+    for c in spec.curves.iter_mut().skip(1) {
+        c.style = super::plots::CurveStyle::Solid;
+        c.color = Some(faint_colour);
+    }
+    if !spec.curves.is_empty() {
+        let mut schedule = spec.curves.remove(0);
+        schedule.label = tr(lang, "figure.mc.open_loop_schedule").to_string();
+        schedule.color = Some(theme.text);
+        spec.curves.push(schedule);
+    }
+    spec.markers.clear();
+    spec.events.clear();
+    spec.note = Some(trf(lang, "figure.mc.bank_note", &[("n", &faint.len())]));
+    spec.title = Some(tr(lang, "figure.mc.bank_title").to_string());
+    spec
 }

@@ -25,7 +25,7 @@ pub fn show_plot(
     let title_h = title_height(ui, spec, size.x);
     ui.vertical(|ui| {
         ui.label(
-            egui::RichText::new(spec.kind.title_in(spec.lang))
+            egui::RichText::new(spec.title_text())
                 .strong()
                 .color(theme.text),
         );
@@ -111,7 +111,7 @@ fn title_height(ui: &egui::Ui, spec: &PlotSpec, width: f32) -> f32 {
             .layout(text.to_string(), font, egui::Color32::WHITE, width);
         galley.size().y + ui.spacing().item_spacing.y
     };
-    wrapped_h(spec.kind.title_in(spec.lang), egui::TextStyle::Body)
+    wrapped_h(spec.title_text(), egui::TextStyle::Body)
         + spec
             .note
             .as_deref()

@@ -580,9 +580,19 @@ pub struct PlotSpec {
     pub points_cache: OnceLock<Vec<Vec<[f64; 2]>>>,
     /// The language of its title and axes.
     pub lang: Lang,
+    /// A title of its own instead of the kind's (a plot that draws the kind's quantity for
+    /// something else: the bank histories of a Monte Carlo's runs).
+    pub title: Option<String>,
 }
 
 impl PlotSpec {
+    /// The title shown: its own, else its kind's in its language.
+    pub fn title_text(&self) -> &str {
+        self.title
+            .as_deref()
+            .unwrap_or_else(|| self.kind.title_in(self.lang))
+    }
+
     /// The plotted points of each curve (parallel to `curves`, edge units), computed once per
     /// spec: the app draws the same spec every frame until the next re-simulation.
     pub fn curve_points(&self) -> &[Vec<[f64; 2]>] {

@@ -1,4 +1,4 @@
-//! The string tables (`i18n/<lang>.toml`): both parse, Italian has no key English lacks and
+//! The string tables (`i18n/<lang>.toml`, and the lessons' `i18n/lessons/<lang>.toml`): all parse, Italian has no key English lacks and
 //! lacks none of English's (a missing one would fall back to English, which the fallback test
 //! shows), every string a lesson names exists, and a `{name}` placeholder in English is in the
 //! translation too.
@@ -7,15 +7,21 @@ use std::collections::{BTreeMap, HashMap};
 
 use edla::app::i18n::{Lang, source_of, tr, translate};
 use edla::app::lessons::{Block, Manifest};
+use edla::i18n::lessons_source_of;
 
 /// Every string of a table, flattened to `a.b.c` (a value that is not a string fails).
 fn strings(lang: Lang) -> BTreeMap<String, String> {
-    let table: toml::Table = source_of(lang)
-        .parse()
-        .unwrap_or_else(|e| panic!("i18n/{}.toml: {e}", lang.id()));
     let mut out = HashMap::new();
-    edla::i18n::flatten("", &table, &mut out)
-        .unwrap_or_else(|e| panic!("i18n/{}.toml: {e}", lang.id()));
+    for (file, source) in [
+        (format!("i18n/{}.toml", lang.id()), source_of(lang)),
+        (
+            format!("i18n/lessons/{}.toml", lang.id()),
+            lessons_source_of(lang),
+        ),
+    ] {
+        let table: toml::Table = source.parse().unwrap_or_else(|e| panic!("{file}: {e}"));
+        edla::i18n::flatten("", &table, &mut out).unwrap_or_else(|e| panic!("{file}: {e}"));
+    }
     out.into_iter().collect()
 }
 

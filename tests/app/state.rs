@@ -237,3 +237,117 @@ fn monte_carlo_flies_the_open_loop_beside_the_guided_runs() {
     );
     assert!(unguided.monte_carlo.unwrap().open_loop.is_none());
 }
+
+/// The corridor in the app (`corridor=2000` in the address, or the panel's button): flown in
+/// slices, its limits are the command line's `corridor` bit for bit, the figure is the corridor
+/// figure (the exit apoapsis and peak-g plots first), and the request travels in the address.
+#[test]
+fn the_corridor_is_found_in_slices_and_drawn() {
+    use edla::sim::aerocapture::{CorridorMode, corridor};
+    let mut s = state_from_query("preset=mars-aerocapture&corridor=2000");
+    assert!(s.notices.is_empty(), "{:?}", s.notices);
+    assert!(s.corridor_under_way());
+    let mut slices = 0;
+    while s.step_analysis(5.0) {
+        slices += 1;
+        assert!(slices < 10_000, "never finished");
+    }
+    // A 5 ms slice holds a few passes: the work was spread over many.
+    assert!(slices > 5, "{slices} slices");
+    let run = s.corridor.as_ref().unwrap();
+    let (n, total, _) = run.progress();
+    assert_eq!(n, total);
+    let found = &run.sweep().expect("a corridor").corridor;
+    let cli = corridor(
+        &s.scenario,
+        2.0e6,
+        ((-30.0f64).to_radians(), (-2.0f64).to_radians()),
+        CorridorMode::Lift,
+    )
+    .unwrap();
+    assert_eq!(found, &cli);
+    assert_eq!(s.figure.plots[0].kind, PlotKind::CorridorApoapsis);
+    assert_eq!(s.figure.plots[1].kind, PlotKind::CorridorPeakG);
+    assert!(query_of(&s).contains("corridor=2000"), "{}", query_of(&s));
+    // A new run (a slider moved) leaves the corridor of the old one.
+    s.resimulate(false);
+    assert!(s.corridor.is_none());
+    assert_ne!(s.figure.plots[0].kind, PlotKind::CorridorApoapsis);
+}
+
+/// A bracket that holds no limit ends the search with a sentence naming the limit and the
+/// apoapsis at both ends; a request out of its range is refused in the address, naming the
+/// key and the range; a flat world has no corridor.
+#[test]
+fn a_corridor_that_cannot_be_found_says_why() {
+    use edla::app::corridor::CorridorStage;
+    let mut s = state_from_query("preset=mars-aerocapture&corridor=2000&corridor_bracket=-8,-2");
+    while s.step_analysis(50.0) {}
+    let Some(CorridorStage::Failed(why)) = s.corridor.as_ref().map(|r| &r.stage) else {
+        panic!("the search should fail");
+    };
+    assert!(
+        why.contains("overshoot") && why.contains("steep end"),
+        "{why}"
+    );
+    let far = state_from_query("preset=mars-aerocapture&corridor=1e9");
+    assert!(far.corridor.is_none());
+    assert!(
+        far.notices
+            .iter()
+            .any(|n| n.contains("corridor") && n.contains("10000000")),
+        "{:?}",
+        far.notices
+    );
+    let flat = state_from_query("preset=ballistic-flat&corridor=2000");
+    assert!(flat.corridor.is_none());
+    assert!(!flat.notices.is_empty());
+}
+
+/// What the aerocapture lesson says of its corridor (`[lessons.aerocapture] corridor` and
+/// `corridor_after`): −9.32° … −10.79°, 1.47° wide at the preset's L/D of 0.24, about 1.88° at
+/// 0.30 and 1.08° at 0.18, the steep edge's peak g 3.1 and 3.5 g. The sentences round to the
+/// hundredth of a degree and the tenth of a g.
+#[test]
+fn the_lessons_corridor_widths_are_the_apps() {
+    for (ld, width_deg, steep_g) in [
+        (None, 1.47, 3.1),
+        (Some(0.30), 1.88, 3.5),
+        (Some(0.18), 1.08, 2.7),
+    ] {
+        let q = match ld {
+            Some(v) => format!("preset=mars-aerocapture&lift_to_drag={v}&corridor=2000"),
+            None => "preset=mars-aerocapture&corridor=2000".to_string(),
+        };
+        let mut s = state_from_query(&q);
+        assert!(s.notices.is_empty(), "{:?}", s.notices);
+        // The limits are in once the search hands over to the figure's sweep.
+        while s.corridor.as_ref().unwrap().sweep().is_none() {
+            assert!(s.step_analysis(0.5), "the search ended without a corridor");
+        }
+        let c = &s
+            .corridor
+            .as_ref()
+            .unwrap()
+            .sweep()
+            .expect("found")
+            .corridor;
+        let w = c.width_rad().to_degrees();
+        assert!((w - width_deg).abs() < 0.005, "L/D {ld:?}: {w:.4}° wide");
+        let g = c.undershoot.pass.peak_deceleration_g;
+        assert!(
+            (g - steep_g).abs() < 0.05,
+            "L/D {ld:?}: {g:.3} g at the steep edge"
+        );
+        if ld.is_none() {
+            let (over, under) = (
+                c.overshoot.flight_path_rad.to_degrees(),
+                c.undershoot.flight_path_rad.to_degrees(),
+            );
+            assert!(
+                (over + 9.32).abs() < 0.005 && (under + 10.79).abs() < 0.005,
+                "{over} {under}"
+            );
+        }
+    }
+}

@@ -235,6 +235,21 @@ fn snapshot_montecarlo_guided_and_open_loop() {
     let compared = footprint.mc.as_ref().unwrap().compared.as_ref().unwrap();
     assert_eq!(compared.points.len(), open_results.len());
     assert!(footprint.note.as_deref().unwrap().contains("open loop"));
+    // Beside them, the bank histories: the ten guided runs' banks differ from one another (each
+    // steers against its own dispersions) and from the nominal's, drawn last, which is the
+    // schedule the open loop flies.
+    let bank = fig
+        .plots
+        .iter()
+        .find(|p| p.kind == edla::render::plots::PlotKind::Bank)
+        .expect("the bank histories");
+    assert_eq!(bank.curves.len(), faint.len() + 1);
+    let points = bank.curve_points();
+    let schedule = points.last().unwrap();
+    let differs =
+        |a: &[[f64; 2]], b: &[[f64; 2]]| a.iter().zip(b).any(|(p, q)| (p[1] - q[1]).abs() > 1.0);
+    assert!(points[..faint.len()].iter().all(|c| differs(c, schedule)));
+    assert!(differs(&points[0], &points[1]));
     assert_snapshot("msl-guided-montecarlo-open-loop", &render(&g, &fig, 4));
 }
 

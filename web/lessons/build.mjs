@@ -4,7 +4,7 @@
 // for the eye, MathML for screen readers), so a page loads nothing from outside the folder.
 //
 // Inputs: lessons.toml (the pages' structure, shared with `edla figures --lessons`) and
-// ../../i18n/<lang>.toml (the words). A string missing from a language falls back to English;
+// ../../i18n/lessons/<lang>.toml (the words). A string missing from a language falls back to English;
 // one missing from English, an unknown block, or TeX that does not parse stops the build.
 //
 // Usage: node build.mjs [OUT]   (OUT defaults to ../dist/lessons)
@@ -22,7 +22,7 @@ const LANG_NAMES = { en: 'English', it: 'Italiano' };
 
 const manifest = parse(readFileSync(join(HERE, 'lessons.toml'), 'utf8'));
 const tables = Object.fromEntries(
-  LANGS.map((l) => [l, parse(readFileSync(join(HERE, '..', '..', 'i18n', `${l}.toml`), 'utf8')).lessons ?? {}]),
+  LANGS.map((l) => [l, parse(readFileSync(join(HERE, '..', '..', 'i18n', 'lessons', `${l}.toml`), 'utf8')).lessons ?? {}]),
 );
 
 // The unit of an output or input, from the end of its name (the names carry their units).
@@ -39,7 +39,7 @@ function t(lang, section, key) {
     return typeof v === 'string' ? v : undefined;
   };
   const v = pick(lang) ?? pick('en');
-  if (v === undefined) throw new Error(`i18n/en.toml: no [lessons.${section}] ${key}`);
+  if (v === undefined) throw new Error(`i18n/lessons/en.toml: no [lessons.${section}] ${key}`);
   if (pick(lang) === undefined) missing.push(`${lang}: lessons.${section}.${key}`);
   return v;
 }

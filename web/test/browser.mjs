@@ -343,6 +343,34 @@ async function main() {
       await page.close();
     }
 
+    // The aerocapture corridor in the page (`corridor=2000`): both limits bisected, then the
+    // figure's ~400 passes, flown between frames by the same pump as the Monte Carlo; done
+    // within 60 s here, none of its slices a long task, the request kept in the address.
+    {
+      const q = '?preset=mars-aerocapture&view=plots&corridor=2000';
+      const { page, errors, info } = await open(context, q);
+      check(info.ready, `${q}: first frame painted`, info.error || '');
+      const t0 = Date.now();
+      let m = JSON.parse(await page.evaluate(() => window.__edla_api.metrics()));
+      const stages = new Set([m.corridor]);
+      while (!['done', 'failed', 'none'].includes(m.corridor) && Date.now() - t0 < 60000) {
+        await new Promise((r) => setTimeout(r, 100));
+        m = JSON.parse(await page.evaluate(() => window.__edla_api.metrics()));
+        stages.add(m.corridor);
+      }
+      const secs = (Date.now() - t0) / 1000;
+      console.log(`     corridor in the page: ${m.corridor} after ${secs.toFixed(2)} s (stages seen: ${[...stages].join(', ')}), ${m.corridor_done}/${m.corridor_total} figure passes, longest slice ${f1(m.mc_slice_max_ms)} ms`);
+      check(m.corridor === 'done' && m.corridor_done === m.corridor_total && m.corridor_total > 400, 'the corridor is found and swept in the page', `${m.corridor}, ${m.corridor_done}/${m.corridor_total} passes in ${secs.toFixed(2)} s`);
+      check(m.mc_slice_max_ms > 0 && m.mc_slice_max_ms <= 50, 'the corridor flies in slices between frames (none a long task)', `longest slice ${f1(m.mc_slice_max_ms)} ms`);
+      await new Promise((r) => setTimeout(r, 800));
+      check(page.url().includes('corridor=2000'), 'the corridor request stays in the address', page.url());
+      const file = join(OUT, 'corridor.png');
+      await page.screenshot({ path: file });
+      console.log(`     screenshot: ${file}`);
+      check(errors.length === 0, `${q}: no console errors`, errors.join(' | '));
+      await page.close();
+    }
+
     const d = diffFraction(shots[-8], shots[-30], PLOTS);
     check(d > 0.01, 'plots differ between flight_path_deg=-8 and -30', `${(d * 100).toFixed(1)} % of plot pixels differ`);
 

@@ -1,9 +1,12 @@
-//! The aerocapture corridor by bisection on the entry flight-path angle.
+//! The aerocapture corridor by bisection on the entry flight-path angle (the bisection itself,
+//! one pass at a time, is [`super::CorridorSearch`]).
 
 use crate::orbit::OrbitElements;
 use crate::scenario::Scenario;
 use crate::trajectory::{StopReason, Trajectory};
 use crate::vehicle::{Bank, Drag};
+
+use super::corridor_search::CorridorSearch;
 
 /// What the corridor's two passes fly.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -149,7 +152,7 @@ pub fn pass_scenario(base: &Scenario, mode: CorridorMode, overshoot: bool) -> Sc
 /// its apoapsis, which is at most 2a, can no longer reach the target whatever the rest of the
 /// pass does (drag only takes energy away). A steep pass that would fall to the ground (hours
 /// at Titan) ends in seconds.
-fn with_energy_stop(mut sc: Scenario, target_apoapsis_m: f64) -> Scenario {
+pub(super) fn with_energy_stop(mut sc: Scenario, target_apoapsis_m: f64) -> Scenario {
     let r_t = sc.world.planet.radius_m + target_apoapsis_m;
     sc.stop.energy_j_kg = Some(-sc.world.planet.mu_m3_s2 / r_t);
     sc
@@ -166,9 +169,16 @@ pub fn sweep(
     overshoot: bool,
     angles_rad: &[f64],
 ) -> Vec<(Pass, Trajectory)> {
+    let sc = sweep_scenario(base, mode, overshoot);
+    angles_rad.iter().map(|&g| fly_pass(&sc, g)).collect()
+}
+
+/// `base` prepared for a sweep pass of `mode`'s overshoot (`overshoot`) or undershoot
+/// configuration: stopped only once it can no longer leave the atmosphere (see [`sweep`]).
+pub fn sweep_scenario(base: &Scenario, mode: CorridorMode, overshoot: bool) -> Scenario {
     let mut sc = pass_scenario(base, mode, overshoot);
     sc.stop.energy_j_kg = Some(-sc.world.planet.mu_m3_s2 / sc.start.r_m);
-    angles_rad.iter().map(|&g| fly_pass(&sc, g)).collect()
+    sc
 }
 
 /// Flies `sc` from its start at entry flight-path angle `gamma_rad` and reads the pass.
@@ -199,45 +209,6 @@ pub fn fly_pass(sc: &Scenario, gamma_rad: f64) -> (Pass, Trajectory) {
     (pass, t)
 }
 
-/// Bisects `[steep, shallow]` (rad) for the angle where the exit apoapsis of `sc`'s pass
-/// crosses `target_m`: steeper passes lose more energy, so the apoapsis falls from the
-/// shallow end (above the target, or escaping) to the steep end (below it, or not leaving).
-fn bisect(
-    sc: &Scenario,
-    target_m: f64,
-    (steep, shallow): (f64, f64),
-    limit: &'static str,
-) -> Result<CorridorLimit, CorridorError> {
-    let above = |g: f64| fly_pass(sc, g).0.exit.apoapsis_m() > target_m;
-    let (a_steep, a_shallow) = (
-        fly_pass(sc, steep).0.exit.apoapsis_m(),
-        fly_pass(sc, shallow).0.exit.apoapsis_m(),
-    );
-    if !(a_steep <= target_m && a_shallow > target_m) {
-        return Err(CorridorError::NoLimitInBracket {
-            limit,
-            apoapsis_m: (a_steep, a_shallow),
-        });
-    }
-    let (mut lo, mut hi) = (steep, shallow);
-    let mut iterations = 2;
-    while hi - lo > TOLERANCE_RAD {
-        let mid = 0.5 * (lo + hi);
-        iterations += 1;
-        if above(mid) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    let g = 0.5 * (lo + hi);
-    Ok(CorridorLimit {
-        flight_path_rad: g,
-        pass: fly_pass(sc, g).0,
-        iterations: iterations + 1,
-    })
-}
-
 /// The corridor of `base` (its start state but for the flight-path angle) to a target apoapsis
 /// altitude `target_apoapsis_m`, each limit bisected within `bracket_rad` (steep, shallow) to
 /// [`TOLERANCE_RAD`].
@@ -247,12 +218,10 @@ pub fn corridor(
     bracket_rad: (f64, f64),
     mode: CorridorMode,
 ) -> Result<Corridor, CorridorError> {
-    let over = with_energy_stop(pass_scenario(base, mode, true), target_apoapsis_m);
-    let under = with_energy_stop(pass_scenario(base, mode, false), target_apoapsis_m);
-    Ok(Corridor {
-        target_apoapsis_m,
-        mode,
-        overshoot: bisect(&over, target_apoapsis_m, bracket_rad, "overshoot")?,
-        undershoot: bisect(&under, target_apoapsis_m, bracket_rad, "undershoot")?,
-    })
+    let mut search = CorridorSearch::new(base, target_apoapsis_m, bracket_rad, mode);
+    loop {
+        if let Some(found) = search.step() {
+            return found;
+        }
+    }
 }

@@ -8,12 +8,14 @@
 //! target apoapsis, and [`crate::trajectory::Trajectory::aerocapture_report`] reads its outcome.
 
 mod corridor;
+mod corridor_search;
 mod guidance;
 
 pub use corridor::{
     Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, Pass, corridor, fly_pass,
-    pass_scenario, sweep,
+    pass_scenario, sweep, sweep_scenario,
 };
+pub use corridor_search::{CorridorSearch, CorridorSweep};
 pub use guidance::{
     APOAPSIS_TOLERANCE, AerocaptureReport, ApoapsisControl, inverse_apoapsis_radius, outcome,
     periapsis_raise_dv_m_s, plane_normal,

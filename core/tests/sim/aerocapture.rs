@@ -100,3 +100,23 @@ fn a_bracket_without_a_limit_is_refused() {
         "{apoapsis_m:?}"
     );
 }
+
+/// The search flown a pass at a time (as the app flies it between frames) counts its passes
+/// ahead: the two ends, the halvings of the 28° bracket down to 1e-6° (25 of them) and the limit
+/// pass, per limit, which are the iterations each limit reports.
+#[test]
+fn the_stepped_search_flies_the_passes_it_announces() {
+    use edla_core::aerocapture::CorridorSearch;
+    let sc = Scenario::from_toml(MARS, None).unwrap();
+    let mut s = CorridorSearch::new(&sc, 2.0e6, (deg(-30.0), deg(-2.0)), CorridorMode::Lift);
+    let expected = s.passes_expected();
+    assert_eq!(expected, 2 * (2 + 25 + 1));
+    let c = loop {
+        if let Some(r) = s.step() {
+            break r.unwrap();
+        }
+        assert!(s.passes_flown() < expected, "more passes than announced");
+    };
+    assert_eq!(s.passes_flown(), expected);
+    assert_eq!(c.overshoot.iterations + c.undershoot.iterations, expected);
+}

@@ -431,7 +431,8 @@ pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
 }
 
 /// `{"frames": …, "last_update_ms": …, "frame_cpu_ms": …, "peak_g": …, "mc_done": …,
-/// "mc_total": …, "mc_slice_max_ms": …, "mc_progress_frames": …, "planet": …, "imagery":
+/// "mc_total": …, "mc_slice_max_ms": …, "mc_progress_frames": …, "corridor": "none" | "search"
+/// | "sweep" | "done" | "failed", "corridor_done": …, "corridor_total": …, "planet": …, "imagery":
 /// "pending" | "ready" | "failed" | "none", "eye": [x, y, z]}`: counters for the test harness
 /// (`mc_slice_max_ms`: the longest slice of Monte Carlo runs flown between frames;
 /// `mc_progress_frames`: frames drawn with a Monte Carlo part flown; `eye`: the globe camera's
@@ -446,6 +447,23 @@ pub fn metrics() -> Result<String, JsValue> {
         .monte_carlo
         .as_ref()
         .map_or((0, 0), |r| (r.results.len(), r.mc.dispersions.runs));
+    let (corridor_stage, corridor_done, corridor_total) =
+        app.inner
+            .state
+            .corridor
+            .as_ref()
+            .map_or(("none", 0, 0), |r| {
+                let (n, total, stage) = r.progress();
+                (
+                    if r.done() && stage == "sweep" {
+                        "done"
+                    } else {
+                        stage
+                    },
+                    n,
+                    total,
+                )
+            });
     let planet = app.inner.state.current.world.planet.id;
     let map = match imagery::state(planet) {
         Some(imagery::Load::Pending) => "pending",
@@ -455,7 +473,7 @@ pub fn metrics() -> Result<String, JsValue> {
     };
     let eye = app.inner.state.figure.camera.eye();
     Ok(format!(
-        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"mc_slice_max_ms\":{},\"mc_progress_frames\":{},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
+        "{{\"frames\":{},\"last_update_ms\":{},\"frame_cpu_ms\":{},\"peak_g\":{},\"mc_done\":{},\"mc_total\":{},\"mc_slice_max_ms\":{},\"mc_progress_frames\":{},\"corridor\":\"{corridor_stage}\",\"corridor_done\":{corridor_done},\"corridor_total\":{corridor_total},\"planet\":\"{planet}\",\"imagery\":\"{map}\",\"eye\":[{},{},{}]}}",
         app.inner.frames,
         app.last_update_ms,
         app.inner.frame_cpu_ms,

@@ -1,4 +1,4 @@
-//! The page's Monte Carlo pump: flies the runs between frames, a slice per `setTimeout(0)`
+//! The page's pump of the Monte Carlo and the corridor: flies their runs between frames, a slice per `setTimeout(0)`
 //! task, and asks for a frame when [`BetweenFrames`] says the progress is due. Input and the
 //! page's own timers are answered between two slices (a timer queues behind one slice at most;
 //! a stream of `MessageChannel` messages, tried first, starved the page's timers for a second);
@@ -36,7 +36,7 @@ fn now_ms() -> f64 {
 /// Called after each frame: starts the pump when the app has a Monte Carlo under way and no
 /// slice is posted.
 pub fn after_frame(app: &WebApp) {
-    if !app.inner.state.monte_carlo_under_way() {
+    if !app.inner.state.analysis_under_way() {
         return;
     }
     PUMP.with(|p| {
@@ -82,8 +82,8 @@ fn slice() {
     // `None`: the app is busy (a frame, a page API call) and the slice is posted again, or
     // it has panicked and the pump stops.
     let flown = running_app(|app| {
-        let remain = app.inner.state.step_monte_carlo(BETWEEN_FRAMES_SLICE_MS);
-        let finished = !remain && app.inner.state.monte_carlo.is_some();
+        let remain = app.inner.state.step_analysis(BETWEEN_FRAMES_SLICE_MS);
+        let finished = !remain && app.inner.state.analysis_started();
         Ok((remain, finished, app.inner.frames))
     })
     .ok();
