@@ -22,6 +22,7 @@ pub mod forces;
 pub mod gravity;
 pub mod guidance;
 pub mod heating;
+pub mod hyperbola;
 pub mod integrate;
 pub mod math;
 pub mod nondimensional;

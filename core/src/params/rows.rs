@@ -38,6 +38,28 @@ pub const START_PERIAPSIS_ALTITUDE: Param = Param::new(
     Kilo,
     (-1.0e5, false, 1.0e6),
 );
+/// `start.asymptote_declination_deg`: the declination of an approach's incoming asymptote.
+pub const START_ASYMPTOTE_DECLINATION: Param = Param::new(
+    "start.asymptote_declination_deg",
+    "deg",
+    Degrees,
+    (-90.0, false, 90.0),
+);
+/// `start.asymptote_right_ascension_deg`: the right ascension of an approach's incoming
+/// asymptote.
+pub const START_ASYMPTOTE_RIGHT_ASCENSION: Param = Param::new(
+    "start.asymptote_right_ascension_deg",
+    "deg",
+    Degrees,
+    (-360.0, false, 360.0),
+);
+/// `start.b_plane_angle_deg`: the angle of an approach's aim point in the B-plane.
+pub const START_B_PLANE_ANGLE: Param = Param::new(
+    "start.b_plane_angle_deg",
+    "deg",
+    Degrees,
+    (-360.0, false, 360.0),
+);
 /// The slowest start of a vehicle that is not a launch vehicle (km/s): its 1/V terms need a speed.
 pub const MIN_ENTRY_SPEED_KM_S: f64 = 0.001;
 
@@ -419,12 +441,15 @@ pub const DISPERSED_DENSITY_GRADIENT: Param =
     Param::new("density_factor_per_100km", "", Si, (-1.0e6, false, 1.0e6)).spread(1.0);
 
 /// Every row, in the file's order.
-pub const PARAMS: [&Param; 99] = [
+pub const PARAMS: [&Param; 102] = [
     &START_ALTITUDE,
     &START_SPEED,
     &START_FLIGHT_PATH,
     &START_V_INFINITY,
     &START_PERIAPSIS_ALTITUDE,
+    &START_ASYMPTOTE_DECLINATION,
+    &START_ASYMPTOTE_RIGHT_ASCENSION,
+    &START_B_PLANE_ANGLE,
     &START_HEADING,
     &START_LATITUDE,
     &START_LONGITUDE,

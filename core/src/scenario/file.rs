@@ -293,6 +293,14 @@ pub struct StartFile {
     pub v_infinity_km_s: Option<f64>,
     /// Approach: the hyperbola's vacuum periapsis altitude (km); or `flight_path_deg`.
     pub periapsis_altitude_km: Option<f64>,
+    /// Approach: the declination of the incoming asymptote (deg, the planet's equator): with
+    /// its right ascension and the B-plane angle, it places the interface point and heading.
+    pub asymptote_declination_deg: Option<f64>,
+    /// Approach: the right ascension of the incoming asymptote (deg, from the prime meridian
+    /// at t = 0).
+    pub asymptote_right_ascension_deg: Option<f64>,
+    /// Approach: the angle of the aim point in the B-plane (deg, from T̂ towards R̂).
+    pub b_plane_angle_deg: Option<f64>,
 }
 
 /// `[vehicle]`.

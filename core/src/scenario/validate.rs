@@ -81,6 +81,15 @@ impl ScenarioFile {
                         "start.periapsis_altitude_km",
                         st.periapsis_altitude_km.is_some(),
                     ),
+                    (
+                        P::START_ASYMPTOTE_DECLINATION.key,
+                        st.asymptote_declination_deg.is_some(),
+                    ),
+                    (
+                        P::START_ASYMPTOTE_RIGHT_ASCENSION.key,
+                        st.asymptote_right_ascension_deg.is_some(),
+                    ),
+                    (P::START_B_PLANE_ANGLE.key, st.b_plane_angle_deg.is_some()),
                 ] {
                     if given {
                         return Err(ScenarioError::new(key, "start.applies_to_approach", &[]));
@@ -92,23 +101,32 @@ impl ScenarioFile {
         let speed_km_s = P::check_range(
             P::START_SPEED.key,
             match approach {
-                Some((v, _)) => v,
+                Some(a) => a.speed_km_s,
                 None => required("start.speed_km_s", st.speed_km_s, "start.missing_speed")?,
             },
             P::start_speed_range(self.stages.is_some()),
             P::START_SPEED.unit,
         )?;
         let gamma_deg = P::START_FLIGHT_PATH.check(match approach {
-            Some((_, g)) => g,
+            Some(a) => a.flight_path_deg,
             None => required(
                 "start.flight_path_deg",
                 st.flight_path_deg,
                 "start.missing_flight_path",
             )?,
         })?;
-        let heading_deg = P::START_HEADING.check(st.heading_deg.unwrap_or(90.0))?;
-        let lat_deg = P::START_LATITUDE.check(st.latitude_deg.unwrap_or(0.0))?;
-        let lon_deg = P::START_LONGITUDE.check(st.longitude_deg.unwrap_or(0.0))?;
+        // The arrival asymptote places the point and the heading; else the file does.
+        let (lat_deg, lon_deg, heading_deg) = match approach.and_then(|a| a.point_deg) {
+            Some(point) => point,
+            None => {
+                let heading = P::START_HEADING.check(st.heading_deg.unwrap_or(90.0))?;
+                (
+                    P::START_LATITUDE.check(st.latitude_deg.unwrap_or(0.0))?,
+                    P::START_LONGITUDE.check(st.longitude_deg.unwrap_or(0.0))?,
+                    heading,
+                )
+            }
+        };
 
         let frame = match choice(
             "start.frame",

@@ -314,3 +314,79 @@ fn an_approach_gives_the_interface_state_of_the_hyperbola() {
     let (key, _) = error_of(&text.replace("from = \"approach\"\n", ""));
     assert_eq!(key, "start.v_infinity_km_s");
 }
+
+/// The arrival asymptote places the interface point and heading: an asymptote in Mars's
+/// equator aimed along T̂ (B-plane angle 0) is a prograde equatorial pass, so it arrives at
+/// latitude 0 heading due East, as mars-aerocapture's file puts it, and (the world being
+/// axisymmetric and not rotating) captures to the same apoapsis whatever the longitude, to the
+/// integrator's tolerance. An inclined asymptote arrives where `hyperbola::interface_point`
+/// says. Incomplete asymptotes, an asymptote beside a given point, and a leaving pass are
+/// refused naming the key.
+#[test]
+fn the_arrival_asymptote_places_the_interface_point() {
+    use edla_core::hyperbola::{direction, interface_point};
+    let base = preset("mars-aerocapture").unwrap().scenario();
+    let (mu, r) = (base.world.planet.mu_m3_s2, base.start.r_m);
+    let v_inf = (6.0e3f64.powi(2) - 2.0 * mu / r).sqrt();
+    let asymptote = |dec: f64, ra: f64, theta: f64| {
+        toml_of("mars-aerocapture").replace(
+            "speed_km_s = 6.0\nflight_path_deg = -10.05\nheading_deg = 90.0\n",
+            &format!(
+                "from = \"approach\"\nv_infinity_km_s = {}\nflight_path_deg = -10.05\n\
+                 asymptote_declination_deg = {dec}\nasymptote_right_ascension_deg = {ra}\n\
+                 b_plane_angle_deg = {theta}\n",
+                v_inf / 1e3
+            ),
+        )
+    };
+    let text = asymptote(0.0, 30.0, 0.0);
+    assert!(
+        text.contains("b_plane_angle_deg"),
+        "the preset's [start] changed"
+    );
+    let sc = Scenario::from_toml(&text, None).unwrap();
+    assert!(sc.start.lat_rad.abs() < 1e-12, "{}", sc.start.lat_rad);
+    assert!((sc.start.heading_rad - deg_to_rad(90.0)).abs() < 1e-9);
+    let (a0, a1) = (
+        base.run().aerocapture_report().unwrap(),
+        sc.run().aerocapture_report().unwrap(),
+    );
+    let (e0, e1) = (a0.exit_orbit.unwrap(), a1.exit_orbit.unwrap());
+    assert!(
+        (e0.apogee_alt_m - e1.apogee_alt_m).abs() < 1.0,
+        "{} vs {} m",
+        e0.apogee_alt_m,
+        e1.apogee_alt_m
+    );
+    let inclined = Scenario::from_toml(&asymptote(-25.0, 140.0, 60.0), None).unwrap();
+    let gamma = inclined.start.flight_path_rad;
+    let rp = edla_core::hyperbola::periapsis_radius_m(r, 6.0e3, gamma, v_inf, mu);
+    let x = interface_point(
+        &direction(deg_to_rad(-25.0), deg_to_rad(140.0)),
+        deg_to_rad(60.0),
+        v_inf,
+        rp,
+        r,
+        mu,
+    )
+    .unwrap();
+    assert!((inclined.start.lat_rad - x.lat_rad).abs() < 1e-12);
+    assert!((inclined.start.lon_rad - x.lon_rad).abs() < 1e-12);
+    assert!((inclined.start.heading_rad - x.heading_rad).abs() < 1e-12);
+    assert!(
+        (x.flight_path_rad - gamma).abs() < 1e-9,
+        "{} vs {gamma}",
+        x.flight_path_rad
+    );
+    let (key, _) = error_of(&asymptote(0.0, 30.0, 0.0).replace("b_plane_angle_deg = 0\n", ""));
+    assert_eq!(key, "start.b_plane_angle_deg");
+    let (key, _) = error_of(&asymptote(0.0, 30.0, 0.0).replace(
+        "b_plane_angle_deg = 0\n",
+        "b_plane_angle_deg = 0\nlatitude_deg = 5\n",
+    ));
+    assert_eq!(key, "start.latitude_deg");
+    let (key, _) = error_of(&asymptote(0.0, 30.0, 0.0).replace("= -10.05", "= 3.0"));
+    assert_eq!(key, "start.flight_path_deg");
+    let (key, _) = error_of(&asymptote(95.0, 30.0, 0.0));
+    assert_eq!(key, "start.asymptote_declination_deg");
+}

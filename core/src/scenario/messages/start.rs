@@ -55,4 +55,16 @@ pub(super) const MESSAGES: &[(&str, &str)] = &[
         "start.missing_periapsis",
         "missing: an approach takes its vacuum periapsis altitude in km (or flight_path_deg)",
     ),
+    (
+        "start.asymptote_incomplete",
+        "the arrival asymptote takes asymptote_declination_deg, asymptote_right_ascension_deg and b_plane_angle_deg together",
+    ),
+    (
+        "start.asymptote_and_point",
+        "the arrival asymptote places the interface point and heading: remove latitude_deg, longitude_deg and heading_deg",
+    ),
+    (
+        "start.asymptote_grazing",
+        "an approach along an asymptote arrives: the periapsis must lie below the interface (a flight-path angle below 0)",
+    ),
 ];
