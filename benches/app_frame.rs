@@ -72,5 +72,34 @@ fn frame(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, frame);
+/// Re-simulating a guided aerocapture, full and while a slider is dragged (the coarser
+/// guidance the app flies when a full run would not fit a frame), with the overlays of the
+/// other models on as the app has them by default.
+fn guided_drag(c: &mut Criterion) {
+    let mut group = c.benchmark_group("app-resimulate");
+    for id in ["mars-aerocapture", "titan-aerocapture", "msl-guided"] {
+        let mut st = edla::app::AppState::new(id);
+        let base = st.input(Input::FlightPath);
+        let mut k = 0u32;
+        group.bench_function(format!("{id}/full"), |b| {
+            b.iter(|| {
+                k += 1;
+                st.set_input(Input::FlightPath, base - 0.001 * f64::from(k % 50));
+                st.resimulate(false);
+            })
+        });
+        group.bench_function(format!("{id}/dragging"), |b| {
+            b.iter(|| {
+                k += 1;
+                // Over a frame's budget, as the full run above left it.
+                st.last_update_ms = 1000.0;
+                st.set_input(Input::FlightPath, base - 0.001 * f64::from(k % 50));
+                st.resimulate(true);
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, frame, guided_drag);
 criterion_main!(benches);

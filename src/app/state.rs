@@ -293,6 +293,13 @@ impl AppState {
                     if let crate::sim::integrate::Method::DormandPrince { rtol, .. } = sc.method {
                         sc.method = sc.method.with_rtol(rtol.max(COARSE_RTOL));
                     }
+                    // A numerical guidance law predicts the rest of the flight every cycle:
+                    // coarser too (the "coarser predictor while dragging").
+                    sc.world.entry_guidance = sc
+                        .world
+                        .entry_guidance
+                        .take()
+                        .map(|g| std::sync::Arc::new(g.coarse()));
                     self.coarse = true;
                 } else {
                     self.coarse = false;
@@ -314,7 +321,9 @@ impl AppState {
                 self.descent_report =
                     (!self.current.world.descent.is_empty()).then(|| self.current.descent_report());
                 self.delta_v_budget = self.current.delta_v_budget();
-                self.variants = if self.show_models {
+                // While a slider moves over a run too slow for a frame, the other models'
+                // overlays wait for the release (they would each cost as much again).
+                self.variants = if self.show_models && !self.coarse {
                     sc.model_variants()
                 } else {
                     Vec::new()

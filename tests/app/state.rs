@@ -351,3 +351,39 @@ fn the_lessons_corridor_widths_are_the_apps() {
         }
     }
 }
+
+/// While a slider moves over a guided aerocapture whose full run would not fit a frame, the
+/// app flies a coarser guidance (cycle and predictor step twice as long) that still captures
+/// near the target, without the other models' overlays; on release it flies the exact one, the
+/// command line's run bit for bit, and the overlays again.
+#[test]
+fn dragging_flies_a_coarser_predictor_and_release_the_exact_one() {
+    for id in ["titan-aerocapture", "mars-aerocapture"] {
+        let mut st = AppState::new(id);
+        // As if the last full run had taken longer than a frame's budget.
+        st.last_update_ms = 1000.0;
+        let gamma = st.input(Input::FlightPath);
+        st.set_input(Input::FlightPath, gamma - 0.01);
+        st.resimulate(true);
+        assert!(st.coarse, "{id}: dragging should use the coarse run");
+        // The other models' overlays wait for the release.
+        assert!(st.variants.is_empty(), "{id}");
+        let g = st.scenario.world.entry_guidance.as_ref().unwrap();
+        let exact = preset(id).unwrap().scenario();
+        let g0 = exact.world.entry_guidance.as_ref().unwrap();
+        assert_eq!(g.cycle_s, 2.0 * g0.cycle_s, "{id}");
+        assert_eq!(st.current.stop_reason.id(), "captured", "{id}");
+        let a = st.current.aerocapture_report().unwrap();
+        let err_km = a.apoapsis_error_m.unwrap() / 1e3;
+        // Within 2 % of the target apoapsis while dragging (the exact guidance: ~0.2 %).
+        assert!(
+            err_km.abs() < 0.02 * a.target_apoapsis_m / 1e3,
+            "{id}: {err_km:.1} km"
+        );
+        st.set_input(Input::FlightPath, gamma);
+        st.resimulate(false);
+        assert!(!st.coarse);
+        assert!(!st.variants.is_empty(), "{id}: the overlays are back");
+        assert_eq!(st.current.digest(), exact.run().digest(), "{id}");
+    }
+}

@@ -167,7 +167,24 @@ pub struct GuidanceState {
 const RANGE_SLOPE_GUESS_M_RAD: f64 = 1.0e5;
 const APOAPSIS_SLOPE_GUESS_RAD: f64 = 0.5;
 
+/// How much coarser [`EntryGuidance::coarse`] is: its cycle and its predictor's step, times.
+pub const COARSE_FACTOR: f64 = 2.0;
+
 impl EntryGuidance {
+    /// The same guidance, cheaper to fly: a cycle and a predictor step [`COARSE_FACTOR`] times
+    /// longer (about a quarter of a numerical law's work). What the app flies while a slider
+    /// moves and a full run would not fit in a frame; the exact guidance flies on release.
+    pub fn coarse(&self) -> Self {
+        let mut g = self.clone();
+        g.cycle_s *= COARSE_FACTOR;
+        match &mut g.law {
+            EntryLaw::PredictorCorrector(l) => l.predictor.step_s *= COARSE_FACTOR,
+            EntryLaw::Aerocapture(l) => l.predictor.step_s *= COARSE_FACTOR,
+            EntryLaw::Msl(_) | EntryLaw::Apollo(_) => {}
+        }
+        g
+    }
+
     /// The state at the start of the run, at time 0 and latitude, longitude and heading of the
     /// start: the pre-bank, already flown, towards the target's side.
     pub fn initial_state(&self, lat_rad: f64, lon_rad: f64, heading_rad: f64) -> GuidanceState {
