@@ -343,6 +343,30 @@ async function main() {
       await page.close();
     }
 
+    // A guided Monte Carlo beside the same draws flown open loop (`mc_open_loop=1`): both sets
+    // flown in the page (the progress counts both), the flag kept in the address.
+    {
+      const q = '?preset=msl-guided&view=all&mc=20&mc_open_loop=1';
+      const { page, errors, info } = await open(context, q);
+      check(info.ready, `${q}: first frame painted`, info.error || '');
+      const t0 = Date.now();
+      let m = JSON.parse(await page.evaluate(() => window.__edla_api.metrics()));
+      while ((m.mc_total === 0 || m.mc_done < m.mc_total) && Date.now() - t0 < 30000) {
+        await new Promise((r) => setTimeout(r, 100));
+        m = JSON.parse(await page.evaluate(() => window.__edla_api.metrics()));
+      }
+      const secs = (Date.now() - t0) / 1000;
+      console.log(`     guided and open-loop Monte Carlo in the page: ${m.mc_done}/${m.mc_total} runs in ${secs.toFixed(2)} s`);
+      check(m.mc_total === 40 && m.mc_done === 40, 'the guided runs and their open-loop twins are flown in the page', `${m.mc_done}/${m.mc_total}`);
+      await new Promise((r) => setTimeout(r, 800));
+      check(page.url().includes('mc_open_loop=1'), 'the open-loop flag stays in the address', page.url());
+      const file = join(OUT, 'montecarlo-open-loop.png');
+      await page.screenshot({ path: file });
+      console.log(`     screenshot: ${file}`);
+      check(errors.length === 0, `${q}: no console errors`, errors.join(' | '));
+      await page.close();
+    }
+
     // The aerocapture corridor in the page (`corridor=2000`): both limits bisected, then the
     // figure's ~400 passes, flown between frames by the same pump as the Monte Carlo; done
     // within 60 s here, none of its slices a long task, the request kept in the address.

@@ -434,7 +434,8 @@ pub fn set_input(key: &str, value: f64) -> Result<(), JsValue> {
 /// "mc_total": …, "mc_slice_max_ms": …, "mc_progress_frames": …, "corridor": "none" | "search"
 /// | "sweep" | "done" | "failed", "corridor_done": …, "corridor_total": …, "planet": …, "imagery":
 /// "pending" | "ready" | "failed" | "none", "eye": [x, y, z]}`: counters for the test harness
-/// (`mc_slice_max_ms`: the longest slice of Monte Carlo runs flown between frames;
+/// (`mc_done`, `mc_total`: the Monte Carlo's runs flown and to fly, the open loop's included;
+/// `mc_slice_max_ms`: the longest slice of Monte Carlo runs flown between frames;
 /// `mc_progress_frames`: frames drawn with a Monte Carlo part flown; `eye`: the globe camera's
 /// eye, planet radii from the centre).
 #[wasm_bindgen]
@@ -446,7 +447,7 @@ pub fn metrics() -> Result<String, JsValue> {
         .state
         .monte_carlo
         .as_ref()
-        .map_or((0, 0), |r| (r.results.len(), r.mc.dispersions.runs));
+        .map_or((0, 0), edla::app::montecarlo::McRun::progress);
     let (corridor_stage, corridor_done, corridor_total) =
         app.inner
             .state
