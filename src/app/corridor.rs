@@ -11,15 +11,17 @@ use web_time::Instant;
 use super::i18n::{tr, trf};
 use super::state::AppState;
 use crate::render::{Figure, Theme};
-use crate::sim::aerocapture::{CorridorError, CorridorMode, CorridorSearch, CorridorSweep};
+use crate::sim::aerocapture::{
+    CorridorError, CorridorMode, CorridorSearch, CorridorSweep, MAX_TARGET_APOAPSIS_M, is_bracket,
+};
 use crate::sim::units::{deg_to_rad, km_to_m, m_to_km, rad_to_deg};
 use crate::sim::world::PlanetModel;
 
-/// The target apoapsis a corridor is asked for (km): from just above the ground to where the
-/// capture is an escape in all but name (the command line's range).
-pub const APOAPSIS_RANGE_KM: (f64, f64) = (1.0, 1.0e7);
-/// The bracket's ends (deg): the steep end's lowest, the shallow end's highest.
-pub const BRACKET_RANGE_DEG: (f64, f64) = (-89.0, -0.1);
+/// The panel's range of the target apoapsis (km): from 1 km up to the core's largest.
+pub const APOAPSIS_RANGE_KM: (f64, f64) = (1.0, MAX_TARGET_APOAPSIS_M / 1e3);
+/// The panel's range of the bracket's ends (deg): inside the core's open (−90°, 0°) by 0.1°
+/// (the request itself is checked by `aerocapture::is_bracket`).
+pub const BRACKET_RANGE_DEG: (f64, f64) = (-89.9, -0.1);
 /// The drag modulation's β₂/β₁ (of a vehicle with no lift): more than 1, at most 20.
 pub const BETA_RATIO_RANGE: (f64, f64) = (1.01, 20.0);
 /// The command line's default bracket (deg).
@@ -66,25 +68,26 @@ impl CorridorRequest {
                 ],
             )
         };
-        if !(APOAPSIS_RANGE_KM.0..=APOAPSIS_RANGE_KM.1).contains(&self.apoapsis_km) {
+        // The core's range, (0, MAX_TARGET_APOAPSIS_M], as the command line checks it.
+        let max_km = MAX_TARGET_APOAPSIS_M / 1e3;
+        if !(self.apoapsis_km > 0.0 && self.apoapsis_km <= max_km) {
             return Err(out_of_range(
                 "corridor",
                 self.apoapsis_km,
-                APOAPSIS_RANGE_KM,
+                (0.0, max_km),
                 "km",
             ));
         }
         let (steep, shallow) = self.bracket_deg;
-        let inside = |x: f64| (BRACKET_RANGE_DEG.0..=BRACKET_RANGE_DEG.1).contains(&x);
-        if !(inside(steep) && inside(shallow) && steep < shallow) {
+        if !is_bracket((deg_to_rad(steep), deg_to_rad(shallow))) {
             return Err(trf(
                 lang,
                 "corridor.bad_bracket",
                 &[
                     ("steep", &steep),
                     ("shallow", &shallow),
-                    ("min", &BRACKET_RANGE_DEG.0),
-                    ("max", &BRACKET_RANGE_DEG.1),
+                    ("min", &-90),
+                    ("max", &0),
                 ],
             ));
         }
@@ -384,20 +387,15 @@ pub fn corridor_panel(ui: &mut egui::Ui, st: &mut AppState) {
     ui.horizontal(|ui| {
         ui.label(tr(l, "corridor.bracket"));
         let (lo, hi) = BRACKET_RANGE_DEG;
-        ui.add(
-            egui::DragValue::new(&mut req.bracket_deg.0)
-                .range(lo..=hi)
-                .speed(0.1)
-                .suffix("°"),
-        )
-        .on_hover_text(tr(l, "corridor.bracket_tip"));
-        ui.add(
-            egui::DragValue::new(&mut req.bracket_deg.1)
-                .range(lo..=hi)
-                .speed(0.1)
-                .suffix("°"),
-        )
-        .on_hover_text(tr(l, "corridor.bracket_tip"));
+        for end in [&mut req.bracket_deg.0, &mut req.bracket_deg.1] {
+            ui.add(
+                egui::DragValue::new(end)
+                    .range(lo..=hi)
+                    .speed(0.1)
+                    .suffix("°"),
+            )
+            .on_hover_text(tr(l, "corridor.bracket_tip"));
+        }
     });
     if st.scenario.world.vehicle.lift_to_drag <= 0.0 {
         ui.horizontal(|ui| {

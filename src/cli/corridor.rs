@@ -49,8 +49,8 @@ pub struct CorridorArgs {
     pub png: Option<PathBuf>,
 }
 
-/// The largest target apoapsis (km): beyond it the capture is an escape in all but name.
-const MAX_APOAPSIS_KM: f64 = 1.0e7;
+/// The largest target apoapsis (km): the core's.
+const MAX_APOAPSIS_KM: f64 = crate::sim::aerocapture::MAX_TARGET_APOAPSIS_M / 1e3;
 
 /// Runs `edla corridor`.
 pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
@@ -71,12 +71,7 @@ pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
             "--bracket-deg: give two angles, steep then shallow (e.g. -30,-2)".into(),
         ));
     };
-    if !(steep.is_finite()
-        && shallow.is_finite()
-        && -90.0 < steep
-        && steep < shallow
-        && shallow < 0.0)
-    {
+    if !crate::sim::aerocapture::is_bracket((deg_to_rad(steep), deg_to_rad(shallow))) {
         return Err(CliError(format!(
             "--bracket-deg: {steep},{shallow}: give -90 < steep < shallow < 0 (deg)"
         )));

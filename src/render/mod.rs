@@ -27,6 +27,7 @@ pub mod path_colour;
 pub mod plot_draw;
 pub mod plot_layout;
 pub mod plot_marks;
+pub mod plot_spec;
 pub mod plots;
 pub mod scene;
 pub mod style;

@@ -107,6 +107,20 @@ pub enum CorridorError {
     },
 }
 
+/// The largest target apoapsis altitude a corridor is asked for (m): beyond it the capture is
+/// an escape in all but name (the command line and the app both refuse more).
+pub const MAX_TARGET_APOAPSIS_M: f64 = 1.0e10;
+
+/// Whether `(steep, shallow)` (rad) is a bracket of arriving entry angles the search can take:
+/// −90° < steep < shallow < 0.
+pub fn is_bracket((steep, shallow): (f64, f64)) -> bool {
+    steep.is_finite()
+        && shallow.is_finite()
+        && -std::f64::consts::FRAC_PI_2 < steep
+        && steep < shallow
+        && shallow < 0.0
+}
+
 /// The bisection's tolerance on the flight-path angle: 1e-6° (rad).
 pub const TOLERANCE_RAD: f64 = 1e-6 * std::f64::consts::PI / 180.0;
 

@@ -12,8 +12,8 @@ mod corridor_search;
 mod guidance;
 
 pub use corridor::{
-    Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, Pass, corridor, fly_pass,
-    pass_scenario, sweep, sweep_scenario,
+    Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, MAX_TARGET_APOAPSIS_M, Pass,
+    corridor, fly_pass, is_bracket, pass_scenario, sweep, sweep_scenario,
 };
 pub use corridor_search::{CorridorSearch, CorridorSweep};
 pub use guidance::{
