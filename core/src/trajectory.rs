@@ -234,6 +234,27 @@ impl StopReason {
         }
     }
 
+    /// Every stop reason's [`StopReason::id`], for a reader that meets one as text (a
+    /// Monte Carlo chunk read back from a file or another process).
+    pub const IDS: [&'static str; 16] = [
+        "altitude-reached",
+        "ground-impact",
+        "touchdown",
+        "propellant-depleted",
+        "speed-reached",
+        "skip-out",
+        "time-limit",
+        "step-limit",
+        "integration-failure",
+        "orbit-insertion",
+        "orbit-not-reached",
+        "apogee",
+        "energy-reached",
+        "captured",
+        "escaped",
+        "fell-in",
+    ];
+
     /// The key of its sentence in the string tables (`core.stop.<id>`): the edges put it into
     /// words (`edla::words::StopReasonWords`), with [`StopReason::detail`] as `{detail}`.
     pub fn message_key(&self) -> String {

@@ -55,6 +55,30 @@ const MAX_APOAPSIS_KM: f64 = crate::sim::aerocapture::MAX_TARGET_APOAPSIS_M / 1e
 /// Runs `edla corridor`.
 pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
     let sc = a.source.load()?;
+    let (c, solve_s, doc) = corridor_of(&sc, a)?;
+    if let Some(p) = &a.json {
+        write(
+            p,
+            "--json",
+            &serde_json::to_string_pretty(&doc).unwrap_or_default(),
+        )?;
+    }
+    #[allow(unused_mut)]
+    let mut text = corridor_text(&sc.name, &c, solve_s, a.json.as_ref());
+    #[cfg(feature = "render")]
+    if let (Some(p), &[steep, shallow]) = (&a.png, &a.bracket_deg[..]) {
+        corridor_png(&sc, &c, (deg_to_rad(steep), deg_to_rad(shallow)), p)?;
+        let _ = writeln!(text, "wrote {}", p.display());
+    }
+    Ok(text)
+}
+
+/// The corridor of `sc` as `a` asks (its source, `--json` and `--png` aside): the corridor, the
+/// solve time (s) and the JSON document `--json` writes. Errors name the flag at fault.
+pub fn corridor_of(
+    sc: &crate::sim::Scenario,
+    a: &CorridorArgs,
+) -> Result<(Corridor, f64, serde_json::Value), CliError> {
     if sc.world.model == crate::sim::world::PlanetModel::Flat {
         return Err(CliError(
             "corridor: an apoapsis needs a sphere: model = \"rotating\" or \"non-rotating\"".into(),
@@ -104,7 +128,7 @@ pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
     };
     let t0 = std::time::Instant::now();
     let c = corridor(
-        &sc,
+        sc,
         km_to_m(a.apoapsis_km),
         (deg_to_rad(steep), deg_to_rad(shallow)),
         mode,
@@ -119,21 +143,7 @@ pub fn run(a: &CorridorArgs) -> Result<String, CliError> {
     })?;
     let solve_s = t0.elapsed().as_secs_f64();
     let doc = corridor_json(&c, solve_s);
-    if let Some(p) = &a.json {
-        write(
-            p,
-            "--json",
-            &serde_json::to_string_pretty(&doc).unwrap_or_default(),
-        )?;
-    }
-    #[allow(unused_mut)]
-    let mut text = corridor_text(&sc.name, &c, solve_s, a.json.as_ref());
-    #[cfg(feature = "render")]
-    if let Some(p) = &a.png {
-        corridor_png(&sc, &c, (deg_to_rad(steep), deg_to_rad(shallow)), p)?;
-        let _ = writeln!(text, "wrote {}", p.display());
-    }
-    Ok(text)
+    Ok((c, solve_s, doc))
 }
 
 /// The corridor's figure, 1600×900, offscreen.

@@ -15,15 +15,15 @@ use crate::sim::scenario::{DEFAULT_PRESET, PRESETS, Scenario, preset};
 
 mod ascent_summary;
 #[cfg(not(target_arch = "wasm32"))]
-mod corridor;
+pub mod corridor;
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
 mod figures;
 mod guidance_summary;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod montecarlo;
 #[cfg(feature = "render")]
-mod render;
-mod staging;
+pub mod render;
+pub mod staging;
 mod summary;
 mod theory;
 
@@ -143,6 +143,14 @@ impl ScenarioSource {
 
 /// Reads a scenario file; `atmosphere.file` is resolved relative to its folder.
 pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
+    let text = read_scenario_file(path)?;
+    scenario_in_folder(&text, path.parent().unwrap_or(Path::new("")))
+        .map_err(|e| CliError(format!("{}: {e}", path.display())))
+}
+
+/// The text of a scenario file, refused (the error naming the file) when it is over the size
+/// limit or cannot be read.
+pub fn read_scenario_file(path: &Path) -> Result<String, CliError> {
     // A file over the limit is refused before it is read (the parse refuses it too).
     if let Ok(meta) = std::fs::metadata(path) {
         crate::sim::scenario::check_scenario_size(meta.len())
@@ -157,12 +165,19 @@ pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
                 .read_to_string(&mut text)
         })
         .map_err(|e| CliError(format!("{}: cannot read: {e}", path.display())))?;
-    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    Ok(text)
+}
+
+/// Scenario text validated with the files it names (`atmosphere.file`) read from `dir`.
+pub fn scenario_in_folder(
+    text: &str,
+    dir: &Path,
+) -> Result<Scenario, crate::sim::scenario::ScenarioError> {
+    let dir = dir.to_path_buf();
     let reader = move |rel: &str| -> Result<String, String> {
         std::fs::read_to_string(dir.join(rel)).map_err(|e| e.to_string())
     };
-    Scenario::from_toml(&text, Some(&reader))
-        .map_err(|e| CliError(format!("{}: {e}", path.display())))
+    Scenario::from_toml(text, Some(&reader))
 }
 
 /// Runs the command line; returns the text for stdout.

@@ -311,10 +311,28 @@ fn footprint_png(
     open: Option<(&MonteCarlo, &[RunResult])>,
     path: &std::path::Path,
 ) -> Result<(), CliError> {
-    use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
+    let gpu =
+        crate::render::Gpu::headless().map_err(|e| CliError(format!("footprint.png: {e}")))?;
+    footprint_image(&gpu, mc, results, open)?
+        .save_png(path)
+        .map_err(|e| CliError(format!("--out: {e}")))
+}
+
+/// The Monte Carlo figure of [`footprint_png`] drawn on `gpu` (what the Python package's
+/// `MonteCarlo.figure` returns).
+#[cfg(feature = "render")]
+pub fn footprint_image(
+    gpu: &crate::render::Gpu,
+    mc: &MonteCarlo,
+    results: &[RunResult],
+    open: Option<(&MonteCarlo, &[RunResult])>,
+) -> Result<crate::render::Image, CliError> {
+    use crate::render::{Figure, OffscreenRenderer, Theme, ThemeKind, View};
     let nominal = mc.base.run();
-    let faint: Vec<_> = (0..results.len().min(FAINT_RUNS))
-        .filter_map(|i| mc.trajectory(i))
+    let faint: Vec<_> = results
+        .iter()
+        .take(FAINT_RUNS)
+        .filter_map(|r| mc.trajectory(r.index))
         .collect();
     let (theme, lang) = (Theme::new(ThemeKind::Light), crate::i18n::Lang::En);
     let fig = match open {
@@ -331,12 +349,8 @@ fn footprint_png(
         ),
         None => Figure::monte_carlo(&nominal, mc, results, &faint, View::All, theme, lang),
     };
-    let gpu = Gpu::headless().map_err(|e| CliError(format!("footprint.png: {e}")))?;
-    let mut r = OffscreenRenderer::new(&gpu, 1600, 900, 4)
+    let mut r = OffscreenRenderer::new(gpu, 1600, 900, 4)
         .map_err(|e| CliError(format!("footprint.png: {e}")))?;
-    let img = r
-        .render(&gpu, &fig)
-        .map_err(|e| CliError(format!("footprint.png: {e}")))?;
-    img.save_png(path)
-        .map_err(|e| CliError(format!("--out: {e}")))
+    r.render(gpu, &fig)
+        .map_err(|e| CliError(format!("footprint.png: {e}")))
 }

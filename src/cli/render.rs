@@ -234,20 +234,45 @@ pub fn render_to_file(
     traj: &Trajectory,
     a: &RenderArgs,
 ) -> Result<String, CliError> {
-    let end = traj.summary.final_sample.t_s;
-    if let Some(t) = a.time
-        && !(t.is_finite() && (0.0..=end).contains(&t))
-    {
-        return Err(CliError(format!(
-            "--time {t}: out of range: allowed [0, {end:.3}] s (the run's duration)"
-        )));
-    }
+    // A wrong time is refused before the device is set up.
+    check_time(traj, a.time)?;
     let gpu = Gpu::headless().map_err(|e| CliError(e.to_string()))?;
     let mut text = String::new();
     if a.verbose {
         text.push_str(&gpu.describe());
         text.push('\n');
     }
+    let t0 = Instant::now();
+    let img = render_image(&gpu, sc, traj, a)?;
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError(format!(
+                "--out {}: cannot create folder: {e}",
+                dir.display()
+            ))
+        })?;
+    }
+    img.save_png(&a.out)
+        .map_err(|e| CliError(format!("--out: {e}")))?;
+    text.push_str(&format!(
+        "wrote {} ({}x{} px, rendered in {ms:.0} ms after device set-up)\n",
+        a.out.display(),
+        img.width,
+        img.height
+    ));
+    Ok(text)
+}
+
+/// Draws the figure of `traj` as `a` asks (view, plots, size, theme, …; not `a.out`) on
+/// `gpu`: what `edla render` writes and the Python package's `Run.figure` returns.
+pub fn render_image(
+    gpu: &Gpu,
+    sc: &Scenario,
+    traj: &Trajectory,
+    a: &RenderArgs,
+) -> Result<crate::render::Image, CliError> {
+    check_time(traj, a.time)?;
     let extra = overlays(sc, a.overlays);
     let refs: Vec<(String, &Trajectory)> = extra.iter().map(|(l, t)| (l.clone(), t)).collect();
     let view = match a.view {
@@ -278,28 +303,18 @@ pub fn render_to_file(
         (_, t) => t,
     };
     let figure = Figure::with_options(traj, &refs, time, view, theme, &options);
-    let mut r = OffscreenRenderer::new(&gpu, a.size.0, a.size.1, a.msaa)
+    let mut r = OffscreenRenderer::new(gpu, a.size.0, a.size.1, a.msaa)
         .map_err(|e| CliError(e.to_string()))?;
-    let t0 = Instant::now();
-    let img = r
-        .render(&gpu, &figure)
-        .map_err(|e| CliError(e.to_string()))?;
-    let ms = t0.elapsed().as_secs_f64() * 1e3;
-    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| {
-            CliError(format!(
-                "--out {}: cannot create folder: {e}",
-                dir.display()
-            ))
-        })?;
+    r.render(gpu, &figure).map_err(|e| CliError(e.to_string()))
+}
+
+/// `--time` checked against the run: inside [0, its duration] s.
+pub fn check_time(traj: &Trajectory, time: Option<f64>) -> Result<(), CliError> {
+    let end = traj.summary.final_sample.t_s;
+    match time {
+        Some(t) if !(t.is_finite() && (0.0..=end).contains(&t)) => Err(CliError(format!(
+            "--time {t}: out of range: allowed [0, {end:.3}] s (the run's duration)"
+        ))),
+        _ => Ok(()),
     }
-    img.save_png(&a.out)
-        .map_err(|e| CliError(format!("--out: {e}")))?;
-    text.push_str(&format!(
-        "wrote {} ({}x{} px, rendered in {ms:.0} ms after device set-up)\n",
-        a.out.display(),
-        img.width,
-        img.height
-    ));
-    Ok(text)
 }

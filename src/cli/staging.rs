@@ -56,6 +56,18 @@ fn check(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, CliErr
 
 /// Runs `edla staging`.
 pub fn run(a: &StagingArgs) -> Result<String, CliError> {
+    let (doc, text) = solve(a)?;
+    if let Some(p) = &a.json {
+        let text =
+            serde_json::to_string_pretty(&doc).map_err(|e| CliError(format!("--json: {e}")))?;
+        write(p, "--json", &text)?;
+    }
+    Ok(text)
+}
+
+/// The staging problem of `a` solved (`a.json` aside): the JSON document `--json` writes and
+/// the table for stdout. Errors name the flag at fault.
+pub fn solve(a: &StagingArgs) -> Result<(serde_json::Value, String), CliError> {
     let dv = 1000.0 * check("--dv-km-s", a.dv_km_s, 0.0, 100.0, " km/s")?;
     let payload = check("--payload-kg", a.payload_kg, 0.0, 1e9, " kg")?;
     if a.isp_s.len() != a.structural.len() || a.isp_s.is_empty() || a.isp_s.len() > 8 {
@@ -81,30 +93,28 @@ pub fn run(a: &StagingArgs) -> Result<String, CliError> {
     let best = staging::optimal(dv, &stages, payload).map_err(|e| CliError(e.to_string()))?;
     let equal = staging::equal_split(dv, &stages, payload);
     let single = staging::optimal(dv, &stages[..1], payload).ok();
-    if let Some(p) = &a.json {
-        let v = serde_json::json!({
-            "delta_v_m_s": dv,
-            "payload_kg": payload,
-            "lagrange_multiplier": best.lagrange_multiplier_s_m.map(|x| x * 1000.0),
-            "lagrange_multiplier_unit": "s/km",
-            "stages": best.stages,
-            "liftoff_mass_kg": best.liftoff_mass_kg,
-            "payload_fraction": best.payload_fraction,
-            "equal_split": equal.as_ref().map(|s| serde_json::json!({
-                "stages": s.stages,
-                "liftoff_mass_kg": s.liftoff_mass_kg,
-                "payload_fraction": s.payload_fraction,
-            })),
-            "single_stage": single.as_ref().map(|s| serde_json::json!({
-                "liftoff_mass_kg": s.liftoff_mass_kg,
-                "payload_fraction": s.payload_fraction,
-            })),
-        });
-        let text =
-            serde_json::to_string_pretty(&v).map_err(|e| CliError(format!("--json: {e}")))?;
-        write(p, "--json", &text)?;
-    }
-    Ok(text(dv, payload, &best, equal.as_ref(), single.as_ref()))
+    let doc = serde_json::json!({
+        "delta_v_m_s": dv,
+        "payload_kg": payload,
+        "lagrange_multiplier": best.lagrange_multiplier_s_m.map(|x| x * 1000.0),
+        "lagrange_multiplier_unit": "s/km",
+        "stages": best.stages,
+        "liftoff_mass_kg": best.liftoff_mass_kg,
+        "payload_fraction": best.payload_fraction,
+        "equal_split": equal.as_ref().map(|s| serde_json::json!({
+            "stages": s.stages,
+            "liftoff_mass_kg": s.liftoff_mass_kg,
+            "payload_fraction": s.payload_fraction,
+        })),
+        "single_stage": single.as_ref().map(|s| serde_json::json!({
+            "liftoff_mass_kg": s.liftoff_mass_kg,
+            "payload_fraction": s.payload_fraction,
+        })),
+    });
+    Ok((
+        doc,
+        text(dv, payload, &best, equal.as_ref(), single.as_ref()),
+    ))
 }
 
 fn table(o: &mut String, s: &Staging) {

@@ -229,3 +229,49 @@ fn flat_model_flies_near_the_vertical_in_its_cartesian_form() {
         }
     }
 }
+
+/// `StopReason::IDS` names every stop reason once, in the enum's order (the match below stops
+/// compiling when a reason is added, so the list cannot silently fall behind).
+#[test]
+fn the_stop_reason_ids_list_every_reason() {
+    use edla_core::StopReason as S;
+    let all = [
+        S::AltitudeReached,
+        S::GroundImpact,
+        S::Touchdown,
+        S::PropellantDepleted,
+        S::SpeedReached,
+        S::SkipOut,
+        S::TimeLimit,
+        S::StepLimit,
+        S::IntegrationFailure(String::new()),
+        S::OrbitInsertion,
+        S::OrbitNotReached,
+        S::Apogee,
+        S::EnergyReached,
+        S::Captured,
+        S::Escaped,
+        S::FellIn,
+    ];
+    for r in &all {
+        match r {
+            S::AltitudeReached
+            | S::GroundImpact
+            | S::Touchdown
+            | S::PropellantDepleted
+            | S::SpeedReached
+            | S::SkipOut
+            | S::TimeLimit
+            | S::StepLimit
+            | S::IntegrationFailure(_)
+            | S::OrbitInsertion
+            | S::OrbitNotReached
+            | S::Apogee
+            | S::EnergyReached
+            | S::Captured
+            | S::Escaped
+            | S::FellIn => {}
+        }
+    }
+    assert_eq!(all.map(|r| r.id()), S::IDS);
+}

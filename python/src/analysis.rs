@@ -1,0 +1,110 @@
+//! The analyses beside a run, each the document the command line's `--json` writes: the closed
+//! form (`edla theory`), the comparisons (`edla compare`), optimal staging (`edla staging`) and
+//! the aerocapture corridor (`edla corridor`).
+
+use edla::cli::corridor::{CorridorArgs, corridor_of};
+use edla::cli::staging::{StagingArgs, solve};
+use edla::cli::{CliError, ScenarioSource};
+use edla::sim::compare;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use crate::errors::value_error;
+use crate::scenario::Scenario;
+
+fn to_text(v: &serde_json::Value) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// The closed-form theory of `scenario` flown: the JSON text of `edla theory --json`.
+#[pyfunction]
+pub fn theory_json(py: Python<'_>, scenario: &Scenario) -> PyResult<String> {
+    let sc = scenario.inner.clone();
+    let traj = py.detach(|| sc.run());
+    let rep = edla::sim::theory::report::TheoryReport::of(&traj);
+    serde_json::to_string(&edla::words::TheoryJson::of(&rep))
+        .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// `scenario` compared with the lecture notes' particular cases (`kind = "models"`), or with
+/// its gliding / ballistic counterpart (`"glide-vs-ballistic"`, the glide's L/D
+/// `lift_to_drag`): the JSON text of `edla compare --json`.
+#[pyfunction]
+#[pyo3(signature = (scenario, kind = "models", lift_to_drag = None))]
+pub fn compare_json(
+    py: Python<'_>,
+    scenario: &Scenario,
+    kind: &str,
+    lift_to_drag: Option<f64>,
+) -> PyResult<String> {
+    let sc = scenario.inner.clone();
+    let cmp = match (kind, lift_to_drag) {
+        ("models", None) => py.detach(|| compare::models(&sc)),
+        ("models", Some(_)) => {
+            return Err(PyValueError::new_err(
+                "lift_to_drag: applies to kind=\"glide-vs-ballistic\"",
+            ));
+        }
+        ("glide-vs-ballistic", ld) => py
+            .detach(|| compare::glide_vs_ballistic(&sc, ld))
+            .map_err(|e| PyValueError::new_err(format!("lift_to_drag: {e}")))?,
+        (k, _) => {
+            return Err(PyValueError::new_err(format!(
+                "kind = {k:?}: allowed \"models\" or \"glide-vs-ballistic\""
+            )));
+        }
+    };
+    to_text(&edla::words::comparison_json(&cmp))
+}
+
+/// Optimal staging for the ideal Δv `dv_km_s` (km/s) with one specific impulse (s) and
+/// structural ratio per stage, bottom first, and the payload (kg): the JSON text of
+/// `edla staging --json`.
+#[pyfunction]
+pub fn staging_json(
+    dv_km_s: f64,
+    isp_s: Vec<f64>,
+    structural: Vec<f64>,
+    payload_kg: f64,
+) -> PyResult<String> {
+    let a = StagingArgs {
+        dv_km_s,
+        isp_s,
+        structural,
+        payload_kg,
+        json: None,
+    };
+    let (doc, _) = solve(&a).map_err(|e| value_error(&e))?;
+    to_text(&doc)
+}
+
+/// The aerocapture corridor of `scenario` to the target apoapsis `apoapsis_km` (km), searched in
+/// `bracket_deg` (steep, shallow; deg), by lift or (with `beta_ratio`) drag modulation: the
+/// JSON text of `edla corridor --json`.
+#[pyfunction]
+#[pyo3(signature = (scenario, apoapsis_km, bracket_deg = (-30.0, -2.0), beta_ratio = None))]
+pub fn corridor_json(
+    py: Python<'_>,
+    scenario: &Scenario,
+    apoapsis_km: f64,
+    bracket_deg: (f64, f64),
+    beta_ratio: Option<f64>,
+) -> PyResult<String> {
+    let a = CorridorArgs {
+        source: ScenarioSource {
+            file: None,
+            preset: None,
+        },
+        apoapsis_km,
+        bracket_deg: vec![bracket_deg.0, bracket_deg.1],
+        drag_modulation: beta_ratio.is_some(),
+        beta_ratio,
+        json: None,
+        png: None,
+    };
+    let sc = scenario.inner.clone();
+    let (_, _, doc) = py
+        .detach(|| corridor_of(&sc, &a))
+        .map_err(|e: CliError| value_error(&e))?;
+    to_text(&doc)
+}

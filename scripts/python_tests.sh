@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The Python package's tests: a virtual environment (target/python-venv), the package installed
+# from the repository as the README says (`pip install ./python`), and its pytest suite (the
+# package against the command line, the Dask example on a local cluster, the notebooks).
+#
+#   scripts/python_tests.sh deps     # only the virtual environment and the pinned test packages
+#   scripts/python_tests.sh          # the above, the package, the tests
+#
+# The package is built with the workspace's dev profile (MATURIN_PEP517_ARGS), so that it reuses
+# what `cargo test` compiled; a user's `pip install ./python` builds it optimised.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+venv="$PWD/target/python-venv"
+if [ ! -x "$venv/bin/python" ]; then
+  python3 -m venv "$venv"
+fi
+"$venv/bin/python" -m pip install -q --disable-pip-version-check -r python/requirements-test.txt
+[ "${1:-}" = deps ] && exit 0
+
+MATURIN_PEP517_ARGS="--profile dev" "$venv/bin/python" -m pip install -q --disable-pip-version-check \
+  --force-reinstall --no-deps ./python
+# The command line the package is checked against: the same workspace's debug build.
+cargo build -q --bin edla
+export EDLA_CLI="$PWD/target/debug/edla"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/edla-xdg}"
+mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+# From the repository root, so that python/edla (the sources, without the native module) is not
+# what `import edla` finds.
+"$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
