@@ -33,6 +33,7 @@ from ._edla import MAX_RUNS, Scenario, ScenarioError, __version__
 
 __all__ = [
     "MAX_RUNS",
+    "App",
     "Figure",
     "MonteCarlo",
     "Run",
@@ -95,7 +96,7 @@ def _flag(name: str) -> str:
 class Run:
     """A flown run: its summary (``edla simulate --json``), events, samples and figure."""
 
-    def __init__(self, native: _edla.Run, scenario: Scenario) -> None:
+    def __init__(self, native: _edla.Run, scenario: Scenario | None) -> None:
         self._native = native
         self.scenario = scenario
 
@@ -364,3 +365,6 @@ def merge(chunks: Iterable[MonteCarlo]) -> MonteCarlo:
 
 
 
+
+
+from .widget import App  # noqa: E402  (it reads Run from here)

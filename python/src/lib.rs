@@ -28,7 +28,7 @@ mod _edla {
     use super::scenario::{Scenario, presets};
 
     #[pymodule_export]
-    use super::run::{Run, simulate};
+    use super::run::{Run, app_run, simulate};
 
     #[pymodule_export]
     use super::analysis::{compare_json, corridor_json, staging_json, theory_json};

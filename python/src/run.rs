@@ -36,6 +36,22 @@ pub fn simulate(py: Python<'_>, scenario: &Scenario) -> Run {
     }
 }
 
+/// The run the app flies for the address query `query` (`preset=fire-ii&flight_path_deg=-12&…`,
+/// the URL state of the browser and the notebook widget): its scenario as the app validated it
+/// from the preset and the inputs, its trajectory, and a message for every parameter of the
+/// query the app ignored (an unknown key, a value out of its range), in the query's language.
+#[pyfunction]
+pub fn app_run(py: Python<'_>, query: String) -> (Run, Vec<String>) {
+    py.detach(move || {
+        let st = edla::app::url::state_from_query(&query);
+        let run = Run {
+            scenario: Arc::new(st.scenario.clone()),
+            trajectory: Arc::new(st.current.clone()),
+        };
+        (run, st.notices.clone())
+    })
+}
+
 /// The figure's command line: `edla render`'s flags, parsed by the same parser, so that a
 /// figure asked from Python takes the same values and gives the same errors.
 #[derive(Parser)]

@@ -3,7 +3,7 @@
 //! headless-browser test (`web/test/browser.mjs`).
 //!
 //! Exports: `start()`; the page API that `index.html` wraps as `window.edla` (`api_get`,
-//! `api_set`, `api_keys`, `api_outputs`, and the `edla:update` event after every run; see
+//! `api_set`, `api_keys`, `api_outputs`, `api_query`, and the `edla:update` event after every run; see
 //! `web/API.md`); for the test harness `set_input(key, value)` (as if a slider moved),
 //! `metrics()` (JSON), `digest(query)` (the trajectory digest of a scenario, to compare with
 //! native) and `has_panicked()`.
@@ -409,6 +409,18 @@ pub fn api_keys() -> String {
 #[wasm_bindgen]
 pub fn api_outputs() -> Result<String, JsValue> {
     running_app(|app| Ok(edla::app::page_api::outputs_json(&app.inner.state)))
+}
+
+/// `edla.query()`: the run now shown as its address's query (`preset=fire-ii&flight_path_deg=
+/// -30&…`, what the address bar will read once it settles), for a host that flies it again
+/// (the notebook widget reads the run back natively).
+#[wasm_bindgen]
+pub fn api_query() -> Result<String, JsValue> {
+    running_app(|app| {
+        Ok(edla::app::url::query_of(&app.inner.state)
+            .trim_start_matches('?')
+            .to_string())
+    })
 }
 
 /// Sets an input as if its slider moved (key as in the URL, e.g. `flight_path_deg`); the app
