@@ -242,20 +242,7 @@ fn every_key_the_app_names_is_in_english() {
         }
     }
     // Every stop reason's sentence (the core's, in English for the command line too).
-    for r in [
-        "altitude-reached",
-        "ground-impact",
-        "touchdown",
-        "propellant-depleted",
-        "speed-reached",
-        "skip-out",
-        "time-limit",
-        "step-limit",
-        "integration-failure",
-        "orbit-insertion",
-        "orbit-not-reached",
-        "apogee",
-    ] {
+    for r in edla::sim::StopReason::IDS {
         let key = format!("core.stop.{r}");
         if !en.contains_key(&key) {
             missing.push(key);
