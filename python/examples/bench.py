@@ -30,6 +30,7 @@ def main() -> None:
     ap.add_argument("--cli", default="target/release/edla")
     ap.add_argument("--runs", type=int, default=10_000)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeat", type=int, default=5)
     a = ap.parse_args()
 
     sc = edla.Scenario.from_preset("fire-ii")
@@ -40,14 +41,17 @@ def main() -> None:
     print(f"FIRE II, one run (best of 7, µs): native call {native:.1f}, edla.simulate {wrapped:.1f} "
           f"(+{wrapped - native:.1f}), with .summary {summary:.1f}, with .samples {samples:.1f}")
 
-    mc = edla.montecarlo(sc, runs=a.runs, seed=1, threads=a.threads)
-    with tempfile.TemporaryDirectory() as out:
-        text = subprocess.run([a.cli, "montecarlo", "--preset", "fire-ii", "--runs", str(a.runs),
-                               "--seed", "1", "--threads", str(a.threads), "--out", out],
-                              capture_output=True, text=True, check=True).stdout
-    cli_s = float(re.search(r"in ([0-9.]+) s", text).group(1))
-    print(f"Monte Carlo, {a.runs} FIRE II runs on {a.threads} threads: Python {mc.elapsed_s:.3f} s, "
-          f"command line {cli_s:.3f} s (ratio {mc.elapsed_s / cli_s:.2f})")
+    py_s, cli_s = [], []
+    for _ in range(a.repeat):
+        py_s.append(edla.montecarlo(sc, runs=a.runs, seed=1, threads=a.threads).elapsed_s)
+        with tempfile.TemporaryDirectory() as out:
+            text = subprocess.run([a.cli, "montecarlo", "--preset", "fire-ii", "--runs",
+                                   str(a.runs), "--seed", "1", "--threads", str(a.threads),
+                                   "--out", out], capture_output=True, text=True, check=True).stdout
+        cli_s.append(float(re.search(r"in ([0-9.]+) s", text).group(1)))
+    print(f"Monte Carlo, {a.runs} FIRE II runs on {a.threads} threads (best of {a.repeat}): "
+          f"Python {min(py_s):.3f} s, command line {min(cli_s):.3f} s "
+          f"(ratio {min(py_s) / min(cli_s):.2f})")
 
 
 if __name__ == "__main__":

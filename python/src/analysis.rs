@@ -2,7 +2,7 @@
 //! form (`edla theory`), the comparisons (`edla compare`), optimal staging (`edla staging`) and
 //! the aerocapture corridor (`edla corridor`).
 
-use edla::cli::corridor::{CorridorArgs, corridor_of};
+use edla::cli::corridor::{CorridorArgs, corridor_until};
 use edla::cli::staging::{StagingArgs, solve};
 use edla::cli::{CliError, ScenarioSource};
 use edla::sim::compare;
@@ -80,7 +80,7 @@ pub fn staging_json(
 
 /// The aerocapture corridor of `scenario` to the target apoapsis `apoapsis_km` (km), searched in
 /// `bracket_deg` (steep, shallow; deg), by lift or (with `beta_ratio`) drag modulation: the
-/// JSON text of `edla corridor --json`.
+/// JSON text of `edla corridor --json`. Ctrl-C stops it between two passes.
 #[pyfunction]
 #[pyo3(signature = (scenario, apoapsis_km, bracket_deg = (-30.0, -2.0), beta_ratio = None))]
 pub fn corridor_json(
@@ -103,8 +103,20 @@ pub fn corridor_json(
         png: None,
     };
     let sc = scenario.inner.clone();
-    let (_, _, doc) = py
-        .detach(|| corridor_of(&sc, &a))
-        .map_err(|e: CliError| value_error(&e))?;
-    to_text(&doc)
+    // Ctrl-C is heard between the bisection's passes (each one flight).
+    let mut interrupted: Option<PyErr> = None;
+    let found = py.detach(|| {
+        corridor_until(&sc, &a, &mut || {
+            Python::attach(|py| py.check_signals())
+                .map_err(|e| interrupted = Some(e))
+                .is_err()
+        })
+    });
+    if let Some(e) = interrupted {
+        return Err(e);
+    }
+    match found.map_err(|e: CliError| value_error(&e))? {
+        Some((_, _, doc)) => to_text(&doc),
+        None => Err(PyValueError::new_err("corridor: stopped")),
+    }
 }

@@ -17,8 +17,13 @@ use rayon::prelude::*;
 use crate::chunk_state;
 use crate::scenario::Scenario;
 
-/// Runs flown between two looks at Ctrl-C and the progress callback, per thread.
+/// Runs flown between two looks at Ctrl-C and the progress callback, per thread, at first; then
+/// as many as fly in about [`BATCH_S`] (a batch waits for its slowest run, so short batches of
+/// quick runs leave threads idle).
 const BATCH_PER_THREAD: usize = 16;
+
+/// The wall time a batch aims at (s): Ctrl-C is heard within about that.
+const BATCH_S: f64 = 0.05;
 
 /// The runs of a Monte Carlo over the indices `start .. start + runs`.
 #[pyclass(module = "edla._edla", frozen)]
@@ -114,11 +119,13 @@ pub fn montecarlo(
         .map_err(|e| PyRuntimeError::new_err(format!("threads: cannot start {threads}: {e}")))?;
     let t0 = std::time::Instant::now();
     let mut results: Vec<RunResult> = Vec::with_capacity(runs);
-    let batch = BATCH_PER_THREAD * threads;
+    let first = BATCH_PER_THREAD * threads;
+    let mut batch = first;
     let end = start + runs;
     let mut next = start;
     while next < end {
         let upto = (next + batch).min(end);
+        let t = std::time::Instant::now();
         let part: Vec<RunResult> = py.detach(|| {
             pool.install(|| {
                 (next..upto)
@@ -127,6 +134,8 @@ pub fn montecarlo(
                     .collect()
             })
         });
+        let took_s = t.elapsed().as_secs_f64().max(1e-6);
+        batch = ((batch as f64 * BATCH_S / took_s) as usize).clamp(first, 64 * first);
         results.extend(part);
         next = upto;
         py.check_signals()?;

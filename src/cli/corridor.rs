@@ -8,7 +8,7 @@ use clap::Args;
 
 use super::{CliError, ScenarioSource, write};
 use crate::sim::aerocapture::{
-    Corridor, CorridorError, CorridorLimit, CorridorMode, Exit, corridor,
+    Corridor, CorridorError, CorridorLimit, CorridorMode, CorridorSearch, Exit,
 };
 use crate::sim::units::{deg_to_rad, j_m2_to_j_cm2, km_to_m, m_to_km, rad_to_deg, w_m2_to_w_cm2};
 
@@ -79,6 +79,16 @@ pub fn corridor_of(
     sc: &crate::sim::Scenario,
     a: &CorridorArgs,
 ) -> Result<(Corridor, f64, serde_json::Value), CliError> {
+    corridor_until(sc, a, &mut || false)?.ok_or_else(|| CliError("cancelled".into()))
+}
+
+/// [`corridor_of`], asking `stop` after every pass of the bisection whether to give up (the
+/// Python package hears Ctrl-C there); `None` when it did.
+pub fn corridor_until(
+    sc: &crate::sim::Scenario,
+    a: &CorridorArgs,
+    stop: &mut dyn FnMut() -> bool,
+) -> Result<Option<(Corridor, f64, serde_json::Value)>, CliError> {
     if sc.world.model == crate::sim::world::PlanetModel::Flat {
         return Err(CliError(
             "corridor: an apoapsis needs a sphere: model = \"rotating\" or \"non-rotating\"".into(),
@@ -127,13 +137,21 @@ pub fn corridor_of(
         (true, Some(r)) => CorridorMode::DragModulation { beta_ratio: r },
     };
     let t0 = std::time::Instant::now();
-    let c = corridor(
+    let mut search = CorridorSearch::new(
         sc,
         km_to_m(a.apoapsis_km),
         (deg_to_rad(steep), deg_to_rad(shallow)),
         mode,
-    )
-    .map_err(|e| match e {
+    );
+    let found = loop {
+        if let Some(found) = search.step() {
+            break found;
+        }
+        if stop() {
+            return Ok(None);
+        }
+    };
+    let c = found.map_err(|e| match e {
         CorridorError::NoLimitInBracket { limit, apoapsis_m } => CliError(format!(
             "--bracket-deg: {steep},{shallow} holds no {limit} limit: the exit apoapsis is {} at {steep}° and {} at {shallow}°, both on one side of the target {} km",
             apo_words(apoapsis_m.0),
@@ -143,7 +161,7 @@ pub fn corridor_of(
     })?;
     let solve_s = t0.elapsed().as_secs_f64();
     let doc = corridor_json(&c, solve_s);
-    Ok((c, solve_s, doc))
+    Ok(Some((c, solve_s, doc)))
 }
 
 /// The corridor's figure, 1600×900, offscreen.
