@@ -38,6 +38,7 @@ pub(crate) mod sampling;
 pub mod scenario;
 pub mod sequence;
 pub mod state;
+pub mod targeting;
 pub mod theory;
 pub mod trajectory;
 pub mod units;

@@ -47,6 +47,7 @@ __all__ = [
     "presets",
     "simulate",
     "staging",
+    "target",
     "theory",
 ]
 
@@ -239,6 +240,27 @@ def corridor(
     return json.loads(
         _edla.corridor_json(_scenario(scenario), float(apoapsis_km),
                             (float(bracket_deg[0]), float(bracket_deg[1])), beta_ratio)
+    )
+
+
+def target(
+    scenario: Scenario | str,
+    vary: Sequence[str] | str,
+    to: Mapping[str, float],
+    tolerance: float = 1e-6,
+    max_iterations: int = 20,
+) -> dict[str, Any]:
+    """Shooting: the keys of ``vary`` (the parameter table's, in the file's units, within their
+    ranges; the search starts from the scenario's values) moved until each output of ``to`` (a
+    dotted path of the simulate JSON: ``{"peak_deceleration.value_g": 8}``) is within
+    ``tolerance`` (relative) of its target, by Newton's method with a finite-difference
+    Jacobian. Returns ``edla target --json``'s document: ``converged``, ``iterations`` (inputs,
+    outputs, residual), ``solution``, ``summary`` (the simulate JSON of the solution) and, for a
+    target out of reach, ``message`` with the closest run found. Ctrl-C stops it."""
+    keys = [vary] if isinstance(vary, str) else list(vary)
+    goals = [(str(k), float(v)) for k, v in to.items()]
+    return json.loads(
+        _edla.target_json(_scenario(scenario), keys, goals, float(tolerance), int(max_iterations))
     )
 
 

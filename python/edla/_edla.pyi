@@ -86,6 +86,13 @@ def corridor_json(
     bracket_deg: tuple[float, float] = (-30.0, -2.0),
     beta_ratio: float | None = None,
 ) -> str: ...
+def target_json(
+    scenario: Scenario,
+    vary: Sequence[str],
+    to: Sequence[tuple[str, float]],
+    tolerance: float = 1e-6,
+    max_iterations: int = 20,
+) -> str: ...
 def montecarlo(
     scenario: Scenario,
     runs: int | None = None,

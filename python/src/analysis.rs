@@ -4,6 +4,7 @@
 
 use edla::cli::corridor::{CorridorArgs, corridor_until};
 use edla::cli::staging::{StagingArgs, solve};
+use edla::cli::target::{TargetArgs, target_until};
 use edla::cli::{CliError, ScenarioSource};
 use edla::sim::compare;
 use pyo3::exceptions::PyValueError;
@@ -119,4 +120,45 @@ pub fn corridor_json(
         Some((_, _, doc)) => to_text(&doc),
         None => Err(PyValueError::new_err("corridor: stopped")),
     }
+}
+
+/// Shooting on `scenario`: the keys of `vary` (the parameter table's, in the file's units,
+/// bounded by their ranges) moved until each output of `to` (a dotted path of the simulate JSON
+/// and its target) is met within `tolerance` (relative): the JSON text of `edla target --json`
+/// (`converged`, `iterations`, `solution`, `summary`, and `message` for a target out of reach).
+/// Ctrl-C stops it before its next flight.
+#[pyfunction]
+#[pyo3(signature = (scenario, vary, to, tolerance = 1e-6, max_iterations = 20))]
+pub fn target_json(
+    py: Python<'_>,
+    scenario: &Scenario,
+    vary: Vec<String>,
+    to: Vec<(String, f64)>,
+    tolerance: f64,
+    max_iterations: usize,
+) -> PyResult<String> {
+    let a = TargetArgs {
+        source: ScenarioSource {
+            file: None,
+            preset: None,
+        },
+        vary,
+        to: to.iter().map(|(k, v)| format!("{k}={v:?}")).collect(),
+        tolerance,
+        max_iterations,
+        json: None,
+    };
+    let (text, dir) = (scenario.text.clone(), scenario.dir.clone());
+    let mut interrupted: Option<PyErr> = None;
+    let found = py.detach(|| {
+        target_until(&text, dir.as_deref(), &a, &mut || {
+            Python::attach(|py| py.check_signals())
+                .map_err(|e| interrupted = Some(e))
+                .is_err()
+        })
+    });
+    if let Some(e) = interrupted {
+        return Err(e);
+    }
+    to_text(&found.map_err(|e: CliError| value_error(&e))?.doc)
 }

@@ -31,7 +31,7 @@ mod _edla {
     use super::run::{Run, app_run, simulate};
 
     #[pymodule_export]
-    use super::analysis::{compare_json, corridor_json, staging_json, theory_json};
+    use super::analysis::{compare_json, corridor_json, staging_json, target_json, theory_json};
 
     #[pymodule_export]
     use super::montecarlo::{MonteCarlo, merge, montecarlo};

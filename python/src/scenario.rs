@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use edla::cli::{ScenarioSource, read_scenario_file, scenario_in_folder};
-use edla::sim::scenario::{DEFAULT_PRESET, PRESETS, preset};
+use edla::sim::scenario::{DEFAULT_PRESET, PRESETS, edit, preset};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -102,11 +102,7 @@ impl Scenario {
     /// file is: a value out of its range raises `ScenarioError` naming the key and the range of
     /// the parameter table.
     fn with_values(&self, py: Python<'_>, values: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let mut table: toml::Table = self
-            .text
-            .parse()
-            .map_err(|e| keyed_error(py, &format!("the scenario's text: {e}"), "", "toml"))?;
-        let mut changed = Vec::new();
+        let mut changed: Vec<(String, toml::Value)> = Vec::new();
         for (k, v) in values.iter() {
             let key: String = k.extract().map_err(|_| {
                 PyTypeError::new_err(
@@ -115,13 +111,12 @@ impl Scenario {
             })?;
             let numeric = edla::sim::params::param(&key).is_some();
             let value = to_toml(&key, &v, numeric)?;
-            set_key(&mut table, &key, value)
-                .map_err(|m| keyed_error(py, &m, &key, "unknown_key"))?;
-            changed.push(key);
+            changed.push((key, value));
         }
-        let text = toml::to_string(&table)
-            .map_err(|e| keyed_error(py, &format!("with_values: {e}"), "", "toml"))?;
-        let origin = format!("{} with {}", self.origin, changed.join(", "));
+        let text = edit::with_values(&self.text, &changed)
+            .map_err(|e| keyed_error(py, &e.to_string(), &e.key, "unknown_key"))?;
+        let keys: Vec<&str> = changed.iter().map(|(k, _)| k.as_str()).collect();
+        let origin = format!("{} with {}", self.origin, keys.join(", "));
         Self::parse(py, text, self.dir.clone(), origin, None)
     }
 
@@ -236,69 +231,6 @@ fn to_toml(key: &str, v: &Bound<'_, PyAny>, numeric: bool) -> PyResult<toml::Val
     v.extract::<f64>()
         .map(toml::Value::Float)
         .map_err(|_| wrong())
-}
-
-/// Sets `key` (dotted, an array's item as `name[i]`) in `table` to `value`; the error says
-/// which part of the key does not lead anywhere.
-fn set_key(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
-    let parts: Vec<&str> = key.split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        return Err(format!(
-            "{key}: not a key (write it as section.name, e.g. vehicle.mass_kg)"
-        ));
-    }
-    let mut here = table;
-    for (n, part) in parts.iter().enumerate() {
-        let last = n + 1 == parts.len();
-        let (name, index) = split_index(part)
-            .ok_or_else(|| format!("{key}: {part:?} is not a name or name[index]"))?;
-        match index {
-            None if last => {
-                here.insert(name.to_string(), value);
-                return Ok(());
-            }
-            None => {
-                let entry = here
-                    .entry(name.to_string())
-                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-                here = entry
-                    .as_table_mut()
-                    .ok_or_else(|| format!("{key}: {name} is a value, not a section"))?;
-            }
-            Some(i) => {
-                let items = here
-                    .get_mut(name)
-                    .and_then(toml::Value::as_array_mut)
-                    .ok_or_else(|| format!("{key}: the scenario has no list {name}"))?;
-                let len = items.len();
-                let item = items.get_mut(i).ok_or_else(|| {
-                    format!(
-                        "{key}: {name} has {len} items (indices 0 to {})",
-                        len.saturating_sub(1)
-                    )
-                })?;
-                if last {
-                    *item = value;
-                    return Ok(());
-                }
-                here = item
-                    .as_table_mut()
-                    .ok_or_else(|| format!("{key}: {name}[{i}] is a value, not a section"))?;
-            }
-        }
-    }
-    Ok(())
-}
-
-/// `name` or `name[i]`.
-fn split_index(part: &str) -> Option<(&str, Option<usize>)> {
-    match part.split_once('[') {
-        None => Some((part, None)),
-        Some((name, rest)) => {
-            let i = rest.strip_suffix(']')?.parse().ok()?;
-            Some((name, Some(i)))
-        }
-    }
 }
 
 /// The built-in scenarios: `[{"id", "planet", "model", "description", "default"}]`.

@@ -37,3 +37,26 @@ def test_corridor_is_edla_corridor_json_but_its_solve_time(cli, tmp_path):
     for d in (want, got):
         assert d.pop("solve_time_s") > 0
     assert got == want
+
+
+def test_target_is_edla_target_json_but_its_solve_time(cli, tmp_path):
+    want = cli.json("target", "--preset", "fire-ii", "--vary", "start.flight_path_deg",
+                    "--to", "peak_deceleration.value_g=8", out=tmp_path / "t.json")
+    got = edla.target("fire-ii", vary="start.flight_path_deg",
+                      to={"peak_deceleration.value_g": 8})
+    for d in (want, got):
+        assert d.pop("solve_time_s") > 0
+    assert got == want
+    assert got["converged"]
+    # The found angle flown again from Python: 8 g within the tolerance (1e-6 relative).
+    gamma = got["solution"]["inputs"]["start.flight_path_deg"]
+    sc = edla.Scenario.from_preset("fire-ii").with_values({"start.flight_path_deg": gamma})
+    assert abs(edla.simulate(sc).summary["peak_deceleration"]["value_g"] - 8) <= 8e-6
+
+
+def test_a_target_out_of_reach_is_a_document_with_the_closest_run():
+    got = edla.target("fire-ii", vary=["start.flight_path_deg"],
+                      to={"peak_deceleration.value_g": 1000})
+    assert not got["converged"]
+    assert "target out of reach" in got["message"]
+    assert got["solution"]["inputs"]["start.flight_path_deg"] == -90

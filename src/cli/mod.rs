@@ -1,6 +1,7 @@
-//! The `edla` command line, nine subcommands: `simulate` (summary, JSON, CSV), `presets`,
+//! The `edla` command line, ten subcommands: `simulate` (summary, JSON, CSV), `presets`,
 //! `theory` (the closed form beside the numbers), `compare` (the particular cases, gliding
 //! against ballistic), `staging` (optimal staging), `montecarlo` (dispersions, footprint),
+//! `target` (shooting on scenario parameters),
 //! `render` (the figure offscreen to PNG, feature `render`), `figures` (the lessons' and
 //! presets' figure kit) and `app` (the window; both feature `app`). Words come from
 //! [`crate::words`]; errors are one line on stderr and a non-zero exit; nothing panics on bad
@@ -25,6 +26,8 @@ pub mod montecarlo;
 pub mod render;
 pub mod staging;
 mod summary;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod target;
 mod theory;
 
 pub use summary::summary_text;
@@ -58,6 +61,11 @@ pub enum Command {
     /// the entry flight-path angle, by bisection to 1e-6°.
     #[cfg(not(target_arch = "wasm32"))]
     Corridor(corridor::CorridorArgs),
+    /// Shooting: vary keys of the parameter table (`--vary start.flight_path_deg`) until
+    /// outputs of the summary meet their targets (`--to peak_deceleration.value_g=8`), by
+    /// Newton's method within the keys' ranges; each iteration reported.
+    #[cfg(not(target_arch = "wasm32"))]
+    Target(target::TargetArgs),
     /// Fly a scenario many times with its inputs dispersed (`[dispersions]`, or a default
     /// spread): statistics of the outcomes, the landing footprint, the per-run table.
     #[cfg(not(target_arch = "wasm32"))]
@@ -123,6 +131,24 @@ impl CliError {
 pub use crate::words::one_line;
 
 impl ScenarioSource {
+    /// The scenario's text and the folder its files are read from (a preset's: none); the
+    /// errors are [`ScenarioSource::load`]'s.
+    pub fn text(&self) -> Result<(String, Option<PathBuf>), CliError> {
+        match (&self.file, &self.preset) {
+            (Some(path), _) => Ok((
+                read_scenario_file(path)?,
+                Some(path.parent().map(Path::to_path_buf).unwrap_or_default()),
+            )),
+            (None, id) => {
+                let id = id.as_deref().unwrap_or(DEFAULT_PRESET);
+                match preset(id) {
+                    Some(p) => Ok((p.toml.to_string(), None)),
+                    None => self.load().map(|_| (String::new(), None)),
+                }
+            }
+        }
+    }
+
     /// Loads and validates the scenario.
     pub fn load(&self) -> Result<Scenario, CliError> {
         match (&self.file, &self.preset) {
@@ -191,6 +217,8 @@ pub fn run(cli: Cli) -> Result<String, CliError> {
         Command::Corridor(a) => corridor::run(&a),
         #[cfg(not(target_arch = "wasm32"))]
         Command::Montecarlo(a) => montecarlo::run(&a),
+        #[cfg(not(target_arch = "wasm32"))]
+        Command::Target(a) => target::run(&a),
         Command::Simulate(a) => {
             let sc = a.source.load()?;
             let traj = sc.run();

@@ -12,3 +12,4 @@ mod montecarlo;
 mod properties;
 mod scenario_errors;
 mod summary_keys;
+mod target;

@@ -9,6 +9,7 @@ mod ascent;
 mod checks;
 mod descent;
 mod dispersions;
+pub mod edit;
 mod entry_guidance;
 pub mod error;
 mod file;
