@@ -147,6 +147,7 @@ pub fn target_json(
         tolerance,
         max_iterations,
         json: None,
+        png: None,
     };
     let (text, dir) = (scenario.text.clone(), scenario.dir.clone());
     let mut interrupted: Option<PyErr> = None;

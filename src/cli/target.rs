@@ -42,6 +42,11 @@ pub struct TargetArgs {
     /// Write the search (every iteration, the solution and its summary) as JSON to this file.
     #[arg(long, value_name = "OUT")]
     pub json: Option<PathBuf>,
+    /// Draw the solution's figure into this PNG (1600×900, plots only), every earlier iterate
+    /// overlaid dashed: the search converging on the plots the targets are read from.
+    #[cfg(feature = "render")]
+    #[arg(long, value_name = "PNG")]
+    pub png: Option<PathBuf>,
 }
 
 /// A parsed target: the output's path and its value.
@@ -77,12 +82,19 @@ pub fn run(a: &TargetArgs) -> Result<String, CliError> {
             serde_json::to_string_pretty(&rep.doc).map_err(|e| CliError(format!("--json: {e}")))?;
         write(p, "--json", &t)?;
     }
+    #[allow(unused_mut)]
+    let mut out = rep.text.clone();
+    #[cfg(feature = "render")]
+    if let Some(p) = &a.png {
+        iterations_png(&text, dir.as_deref(), &a.vary, &rep.doc, p)?;
+        let _ = writeln!(out, "wrote {}", p.display());
+    }
     if rep.converged {
-        Ok(rep.text)
+        Ok(out)
     } else {
         // Out of reach: the iterations on stdout, the closest run in the error (and in the
         // JSON, written above when asked).
-        print!("{}", rep.text);
+        print!("{out}");
         Err(CliError(
             rep.doc["message"].as_str().unwrap_or("").to_string(),
         ))
@@ -382,4 +394,72 @@ fn report_text(name: &str, keys: &[String], targets: &[Target], sol: &Solution) 
         describe(keys, &best.x)
     );
     o
+}
+
+/// The figure of `--png`: the solution's plots with each earlier iterate of `doc` overlaid,
+/// labelled by its inputs.
+#[cfg(feature = "render")]
+fn iterations_png(
+    text: &str,
+    dir: Option<&Path>,
+    keys: &[String],
+    doc: &serde_json::Value,
+    path: &Path,
+) -> Result<(), CliError> {
+    use crate::render::{Figure, FigureOptions, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
+    let fly = |inputs: &serde_json::Value| -> Result<(crate::sim::Scenario, crate::sim::Trajectory), CliError> {
+        let values: Vec<(String, toml::Value)> = keys
+            .iter()
+            .map(|k| (k.clone(), toml::Value::Float(inputs[k].as_f64().unwrap_or(f64::NAN))))
+            .collect();
+        let edited = edit::with_values(text, &values).map_err(|e| CliError(e.to_string()))?;
+        let sc = match dir {
+            Some(d) => super::scenario_in_folder(&edited, d),
+            None => crate::sim::Scenario::from_toml(&edited, None),
+        }
+        .map_err(|e| CliError(format!("--png: {e}")))?;
+        let t = sc.run();
+        Ok((sc, t))
+    };
+    let iterations = doc["iterations"].as_array().cloned().unwrap_or_default();
+    let (_, solution) = fly(&doc["solution"]["inputs"])?;
+    let mut earlier = Vec::new();
+    for it in iterations.iter().take(iterations.len().saturating_sub(1)) {
+        let (_, t) = fly(&it["inputs"])?;
+        let label = format!(
+            "iteration {}: {}",
+            it["iteration"],
+            keys.iter()
+                .map(|k| format!(
+                    "{} {:.4}",
+                    k.rsplit('.').next().unwrap_or(k),
+                    it["inputs"][k].as_f64().unwrap_or(f64::NAN)
+                ))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        earlier.push((label, t));
+    }
+    let refs: Vec<(String, &crate::sim::Trajectory)> =
+        earlier.iter().map(|(l, t)| (l.clone(), t)).collect();
+    let fig = Figure::with_options(
+        &solution,
+        &refs,
+        None,
+        View::Plots,
+        Theme::new(ThemeKind::Light),
+        &FigureOptions::default(),
+    );
+    let gpu = Gpu::headless().map_err(|e| CliError(format!("--png: {e}")))?;
+    let mut r =
+        OffscreenRenderer::new(&gpu, 1600, 900, 4).map_err(|e| CliError(format!("--png: {e}")))?;
+    let img = r
+        .render(&gpu, &fig)
+        .map_err(|e| CliError(format!("--png: {e}")))?;
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)
+            .map_err(|e| CliError(format!("--png {}: cannot create folder: {e}", d.display())))?;
+    }
+    img.save_png(path)
+        .map_err(|e| CliError(format!("--png: {e}")))
 }

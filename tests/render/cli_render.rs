@@ -62,6 +62,38 @@ fn simulate_png_writes_the_default_figure() {
     assert_eq!(png_size(&out), (1600, 900));
 }
 
+/// `edla target --png`: the solution's plots with the earlier iterates overlaid, each in its own
+/// colour (the legend names them; the plot of the start, 77 g, is not the solution's, 8 g).
+#[test]
+fn target_png_draws_the_iterates_beside_the_solution() {
+    let out = tmp("target.png");
+    let r = edla(&[
+        "target",
+        "--preset",
+        "fire-ii",
+        "--vary",
+        "start.flight_path_deg",
+        "--to",
+        "peak_deceleration.value_g=8",
+        "--png",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(String::from_utf8_lossy(&r.stdout).contains("wrote"));
+    assert_eq!(png_size(&out), (1600, 900));
+    // The overlays are drawn: the start's curve (the palette's second colour, an orange-yellow,
+    // the first overlay) is on the picture, not only the solution's blue.
+    let img = image::open(&out).unwrap().to_rgb8();
+    let yellowish = img
+        .pixels()
+        .filter(|p| p[0] > 200 && p[1] > 140 && p[1] < 190 && p[2] < 60)
+        .count();
+    assert!(
+        yellowish > 500,
+        "{yellowish} pixels of the first overlay's colour"
+    );
+}
+
 #[test]
 fn bad_render_flags_are_one_line_errors() {
     let out = tmp("bad.png");
