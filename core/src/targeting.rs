@@ -106,96 +106,210 @@ fn residual(y: &[f64], p: &Problem) -> (DVector<f64>, f64) {
     (r, worst)
 }
 
-/// Searches from `x0` (clamped into the bounds); `eval` flies the inputs and returns the
-/// outputs, in the order of the targets, or why it cannot.
-pub fn solve(
-    x0: &[f64],
-    p: &Problem,
-    eval: &mut Flight<'_>,
-) -> Result<Solution, String> {
-    let n = x0.len();
-    let clamp = |x: &[f64]| -> Vec<f64> {
-        x.iter()
-            .zip(p.lo.iter().zip(&p.hi))
-            .map(|(v, (lo, hi))| v.clamp(*lo, *hi))
-            .collect()
-    };
-    let mut flights = 0;
-    let mut fly = |x: &[f64]| -> Result<Vec<f64>, String> {
-        flights += 1;
-        eval(x)
-    };
-    let mut x = clamp(x0);
-    let mut y = fly(&x)?;
-    let (mut r, mut worst) = residual(&y, p);
-    let mut iterations = vec![Iteration {
-        x: x.clone(),
-        y: y.clone(),
-        residual: worst,
-    }];
-    let mut stop = Stop::IterationLimit;
-    for _ in 0..p.max_iterations {
-        if worst <= 1.0 {
-            stop = Stop::Converged;
-            break;
+/// Where the search is: the point it flies next and what it does with the outputs.
+#[derive(Debug, Clone, PartialEq)]
+enum Phase {
+    /// Flying the start.
+    Start,
+    /// Flying column `j` of the Jacobian (the step `h` from the iterate).
+    Jacobian { j: usize, h: f64 },
+    /// Flying the step scaled by `scale`, after `halvings` halvings.
+    LineSearch { scale: f64, halvings: usize },
+    /// Done.
+    Done,
+}
+
+/// The search one flight at a time (the app flies one per frame): [`Search::next`] says where
+/// to fly, [`Search::tell`] takes the outputs there; [`solve`] runs it to the end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Search {
+    problem: Problem,
+    phase: Phase,
+    /// The iterate.
+    x: Vec<f64>,
+    /// The scaled residual at the iterate, and its largest magnitude.
+    r: DVector<f64>,
+    worst: f64,
+    /// The Jacobian being filled, and the Newton step once it is.
+    jac: DMatrix<f64>,
+    step: DVector<f64>,
+    iterations: Vec<Iteration>,
+    flights: usize,
+    stop: Option<Stop>,
+}
+
+impl Search {
+    /// A search from `x0` (clamped into the bounds).
+    pub fn new(x0: &[f64], problem: Problem) -> Self {
+        let x = clamp(x0, &problem);
+        let (m, n) = (problem.targets.len(), x.len());
+        Self {
+            problem,
+            phase: Phase::Start,
+            x,
+            r: DVector::zeros(m),
+            worst: f64::INFINITY,
+            jac: DMatrix::zeros(m, n),
+            step: DVector::zeros(n),
+            iterations: Vec::new(),
+            flights: 0,
+            stop: None,
         }
-        // The Jacobian of the scaled residual, column by column.
-        let mut jac = DMatrix::zeros(r.len(), n);
-        for j in 0..n {
-            let size = x[j]
-                .abs()
-                .max((p.hi[j] - p.lo[j]).abs().min(1.0))
-                .max(1e-12);
-            let mut h = FD_STEP * size;
-            if x[j] + h > p.hi[j] {
-                h = -h;
-            }
-            let mut xh = x.clone();
-            xh[j] += h;
-            let yh = fly(&xh)?;
-            let (rh, _) = residual(&yh, p);
-            jac.set_column(j, &((rh - &r) / h));
-        }
-        let step = jac
-            .svd(true, true)
-            .solve(&(-&r), 1e-12)
-            .map_err(|e| format!("the Jacobian cannot be solved: {e}"))?;
-        let mut accepted = false;
-        let mut scale = 1.0;
-        for _ in 0..=HALVINGS {
-            let trial: Vec<f64> = x
-                .iter()
-                .zip(step.iter())
-                .map(|(a, d)| a + scale * d)
-                .collect();
-            let trial = clamp(&trial);
-            let yt = fly(&trial)?;
-            let (rt, wt) = residual(&yt, p);
-            if wt < worst {
-                (x, y, r, worst) = (trial, yt, rt, wt);
-                accepted = true;
-                break;
-            }
-            scale *= 0.5;
-        }
-        if !accepted {
-            stop = Stop::Stalled;
-            break;
-        }
-        iterations.push(Iteration {
-            x: x.clone(),
-            y: y.clone(),
-            residual: worst,
-        });
     }
-    if worst <= 1.0 {
-        stop = Stop::Converged;
+
+    /// The point to fly next; `None` once the search is done.
+    pub fn next(&self) -> Option<Vec<f64>> {
+        match &self.phase {
+            Phase::Start => Some(self.x.clone()),
+            Phase::Jacobian { j, h } => {
+                let mut xh = self.x.clone();
+                xh[*j] += h;
+                Some(xh)
+            }
+            Phase::LineSearch { scale, .. } => Some(self.trial(*scale)),
+            Phase::Done => None,
+        }
     }
-    Ok(Solution {
-        iterations,
-        flights,
-        stop,
-    })
+
+    /// The outputs `y` (in the targets' order) at the point [`Search::next`] gave.
+    pub fn tell(&mut self, y: Vec<f64>) {
+        self.flights += 1;
+        let (r, worst) = residual(&y, &self.problem);
+        match self.phase.clone() {
+            Phase::Start => {
+                self.iterations.push(Iteration {
+                    x: self.x.clone(),
+                    y,
+                    residual: worst,
+                });
+                (self.r, self.worst) = (r, worst);
+                self.after_accept();
+            }
+            Phase::Jacobian { j, h } => {
+                self.jac.set_column(j, &((r - &self.r) / h));
+                if j + 1 < self.x.len() {
+                    self.phase = Phase::Jacobian {
+                        j: j + 1,
+                        h: self.fd_step(j + 1),
+                    };
+                } else {
+                    match self.jac.clone().svd(true, true).solve(&(-&self.r), 1e-12) {
+                        Ok(step) => {
+                            self.step = step;
+                            self.phase = Phase::LineSearch {
+                                scale: 1.0,
+                                halvings: 0,
+                            };
+                        }
+                        Err(_) => self.finish(Stop::Stalled),
+                    }
+                }
+            }
+            Phase::LineSearch { scale, halvings } => {
+                if worst < self.worst {
+                    self.x = self.trial(scale);
+                    self.iterations.push(Iteration {
+                        x: self.x.clone(),
+                        y,
+                        residual: worst,
+                    });
+                    (self.r, self.worst) = (r, worst);
+                    self.after_accept();
+                } else if halvings >= HALVINGS {
+                    self.finish(Stop::Stalled);
+                } else {
+                    self.phase = Phase::LineSearch {
+                        scale: scale * 0.5,
+                        halvings: halvings + 1,
+                    };
+                }
+            }
+            Phase::Done => {}
+        }
+    }
+
+    /// Whether the search is done.
+    pub fn done(&self) -> bool {
+        self.phase == Phase::Done
+    }
+
+    /// The search so far: its iterates, flights, and (once done) why it stopped.
+    pub fn solution(&self) -> Option<Solution> {
+        Some(Solution {
+            iterations: self.iterations.clone(),
+            flights: self.flights,
+            stop: self.stop?,
+        })
+    }
+
+    /// The accepted iterates so far (the start first).
+    pub fn iterations(&self) -> &[Iteration] {
+        &self.iterations
+    }
+
+    /// Flights flown so far.
+    pub fn flights(&self) -> usize {
+        self.flights
+    }
+
+    fn finish(&mut self, stop: Stop) {
+        self.stop = Some(stop);
+        self.phase = Phase::Done;
+    }
+
+    /// After an accepted point: done when every target is met or the iterations are spent,
+    /// else the next Jacobian.
+    fn after_accept(&mut self) {
+        if self.worst <= 1.0 {
+            self.finish(Stop::Converged);
+        } else if self.iterations.len() > self.problem.max_iterations {
+            self.finish(Stop::IterationLimit);
+        } else {
+            self.phase = Phase::Jacobian {
+                j: 0,
+                h: self.fd_step(0),
+            };
+        }
+    }
+
+    /// The forward-difference step of input `j` at the iterate, taken inwards at the upper
+    /// bound.
+    fn fd_step(&self, j: usize) -> f64 {
+        let (x, lo, hi) = (self.x[j], self.problem.lo[j], self.problem.hi[j]);
+        let size = x.abs().max((hi - lo).abs().min(1.0)).max(1e-12);
+        let h = FD_STEP * size;
+        if x + h > hi { -h } else { h }
+    }
+
+    fn trial(&self, scale: f64) -> Vec<f64> {
+        let t: Vec<f64> = self
+            .x
+            .iter()
+            .zip(self.step.iter())
+            .map(|(a, d)| a + scale * d)
+            .collect();
+        clamp(&t, &self.problem)
+    }
+}
+
+fn clamp(x: &[f64], p: &Problem) -> Vec<f64> {
+    x.iter()
+        .zip(p.lo.iter().zip(&p.hi))
+        .map(|(v, (lo, hi))| v.clamp(*lo, *hi))
+        .collect()
+}
+
+/// Searches from `x0` (clamped into the bounds) to the end; `eval` flies the inputs and
+/// returns the outputs, in the order of the targets, or why it cannot.
+pub fn solve(x0: &[f64], p: &Problem, eval: &mut Flight<'_>) -> Result<Solution, String> {
+    let mut search = Search::new(x0, p.clone());
+    while let Some(x) = search.next() {
+        let y = eval(&x)?;
+        search.tell(y);
+    }
+    search
+        .solution()
+        .ok_or_else(|| "the search ended without a result".to_string())
 }
 
 #[cfg(test)]

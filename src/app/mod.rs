@@ -10,6 +10,7 @@ pub mod corridor;
 pub mod descent_panel;
 pub mod equations;
 pub mod page_api;
+pub mod solve;
 pub use crate::i18n;
 pub mod headless_platform;
 pub mod import;

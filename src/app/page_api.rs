@@ -35,6 +35,13 @@ fn peak(p: &Peak) -> Option<f64> {
     (p.value > 0.0).then_some(p.value)
 }
 
+impl OutputSpec {
+    /// Its value in the run of `st` (`None` where the run has none).
+    pub fn value_of(&self, st: &AppState) -> Option<f64> {
+        (self.value)(st)
+    }
+}
+
 /// Every output, in the order `keys()` lists them.
 pub const OUTPUTS: &[OutputSpec] = &[
     OutputSpec {

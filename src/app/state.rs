@@ -124,6 +124,13 @@ pub struct AppState {
     pub corridor: Option<super::corridor::CorridorRun>,
     /// What the next corridor asks for (the panel's fields).
     pub corridor_request: super::corridor::CorridorRequest,
+    /// A "solve for" search of the current scenario, in progress or done (it moves an input:
+    /// the runs it flies do not end it).
+    pub solve: Option<super::solve::SolveRun>,
+    /// What the next search asks for (the panel's fields).
+    pub solve_request: super::solve::SolveRequest,
+    /// Why the last search could not start, shown under the panel's fields.
+    pub solve_error: Option<String>,
 }
 
 impl AppState {
@@ -182,6 +189,9 @@ impl AppState {
             monte_carlo_open_loop: false,
             corridor: None,
             corridor_request: Default::default(),
+            solve: None,
+            solve_request: super::solve::SolveRequest::default(),
+            solve_error: None,
         };
         s.corridor_request.apoapsis_km = s
             .guidance_apoapsis_km()
@@ -364,18 +374,20 @@ impl AppState {
     /// Whether an analysis of many runs is under way: a Monte Carlo or a corridor (the page
     /// flies either between frames).
     pub fn analysis_under_way(&self) -> bool {
-        self.monte_carlo_under_way() || self.corridor_under_way()
+        self.monte_carlo_under_way() || self.corridor_under_way() || self.solve_under_way()
     }
 
     /// Whether an analysis was started (under way or done).
     pub fn analysis_started(&self) -> bool {
-        self.monte_carlo.is_some() || self.corridor.is_some()
+        self.monte_carlo.is_some() || self.corridor.is_some() || self.solve.is_some()
     }
 
     /// Flies the analysis under way for up to `budget_ms`. Returns whether work remains.
     pub fn step_analysis(&mut self, budget_ms: f64) -> bool {
         if self.monte_carlo_under_way() {
             self.step_monte_carlo(budget_ms)
+        } else if self.solve_under_way() {
+            self.step_solve(budget_ms)
         } else {
             self.step_corridor(budget_ms)
         }

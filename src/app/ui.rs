@@ -376,6 +376,7 @@ fn scenario_panel(ui: &mut egui::Ui, st: &mut AppState, _us: &mut UiState) {
     }
     super::montecarlo::monte_carlo_panel(ui, st);
     super::corridor::corridor_panel(ui, st);
+    super::solve::solve_panel(ui, st);
     for n in st.notices.iter().chain(&st.run_notice) {
         ui.colored_label(Color32::from_rgb(190, 120, 0), n);
     }

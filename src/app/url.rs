@@ -14,7 +14,7 @@ use crate::sim::scenario::{PRESETS, preset};
 use crate::sim::world::PlanetModel;
 
 /// Keys other than the inputs.
-const OTHER_KEYS: [&str; 24] = [
+const OTHER_KEYS: [&str; 25] = [
     "preset",
     "lang",
     "controls",
@@ -34,6 +34,7 @@ const OTHER_KEYS: [&str; 24] = [
     "corridor",
     "corridor_bracket",
     "corridor_beta",
+    "solve",
     "camera",
     "colour",
     "exaggeration",
@@ -112,6 +113,7 @@ pub fn state_from_query(query: &str) -> AppState {
     let mut time = None;
     let mut monte_carlo = None;
     let mut corridor: Option<super::corridor::CorridorRequest> = None;
+    let mut solve: Option<super::solve::SolveRequest> = None;
     for (k, v) in &kv {
         let bad = |what: &str| {
             trf(
@@ -185,6 +187,10 @@ pub fn state_from_query(query: &str) -> AppState {
             "corridor_bracket" => match parse_pair(v) {
                 Some(b) => corridor.get_or_insert(s.corridor_request).bracket_deg = b,
                 None => notices.push(bad(tr(lang, "notice.corridor_bracket"))),
+            },
+            "solve" => match super::solve::SolveRequest::parse(v, lang) {
+                Ok(r) => solve = Some(r),
+                Err(e) => notices.push(e),
             },
             "corridor_beta" => match v.parse::<f64>() {
                 Ok(r) if r.is_finite() => {
@@ -282,6 +288,13 @@ pub fn state_from_query(query: &str) -> AppState {
             notices.push(tr(lang, "notice.corridor_flat").to_string());
         } else {
             s.start_corridor(req);
+        }
+    }
+    if let Some(req) = solve {
+        // Started here, flown a step per frame as the corridor.
+        s.solve_request = req;
+        if let Err(e) = s.start_solve(req) {
+            notices.push(trf(lang, "notice.refused", &[("error", &e)]));
         }
     }
     if let Some(t) = time {
@@ -412,6 +425,9 @@ pub fn query_of(s: &AppState) -> String {
         ) {
             parts.push(format!("corridor_beta={}", trim(r.request.beta_ratio)));
         }
+    }
+    if let Some(r) = &s.solve {
+        parts.push(format!("solve={}", r.request.query_value()));
     }
     if let Some(r) = &s.monte_carlo {
         parts.push(format!("mc={}", r.mc.dispersions.runs));

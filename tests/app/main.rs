@@ -10,6 +10,7 @@ mod fuzz;
 mod hostile_imports;
 mod i18n;
 mod page_api;
+mod solve;
 mod state;
 mod ui;
 mod url;

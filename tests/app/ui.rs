@@ -534,3 +534,28 @@ fn a_touch_like_drag_turns_the_globe_and_a_slider_drag_does_not() {
     let eye2 = h.state().st.figure.camera.eye();
     assert!(eye2.distance(eye1) < 1e-6, "{eye1:?} -> {eye2:?}");
 }
+
+/// The panel's "solve for": its button starts the search (the defaults: the flight-path angle
+/// for 8 g), the frames fly it, and the summary and the panel's sentence show the answer.
+#[test]
+fn the_solve_button_finds_the_angle_for_8_g() {
+    let mut h = harness("fire-ii", [1280.0, 1400.0]);
+    h.get_by_label("solve").click();
+    for _ in 0..200 {
+        h.step();
+        if !h.state().st.solve_under_way() {
+            break;
+        }
+    }
+    h.run();
+    assert!(!h.state().st.solve_under_way(), "the search never ended");
+    assert!(
+        h.query_by_label_contains("peak 8.0 g").is_some(),
+        "the summary shows 8 g"
+    );
+    assert!(
+        h.query_by_label_contains("gives peak_deceleration_g = 8.00000")
+            .is_some(),
+        "the panel's sentence"
+    );
+}
