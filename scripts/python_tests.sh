@@ -30,8 +30,10 @@ if [ "$mode" = widget ]; then
 fi
 MATURIN_PEP517_ARGS="--profile dev" "$venv/bin/python" -m pip install -q --disable-pip-version-check \
   --force-reinstall --no-deps ./python
-# The command line the package is checked against: the same workspace's debug build.
-cargo build -q --bin edla
+# The command line the package is checked against: the workspace's debug build as `cargo test`
+# builds it (`--no-run`: nothing to do after it; `cargo build --bin edla` would build it again
+# without the dev-dependencies' features, the renderer and the app with it: ~2 min in CI).
+cargo test -q --no-run --test cli
 export EDLA_CLI="$PWD/target/debug/edla"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/edla-xdg}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"

@@ -1,8 +1,8 @@
 """Shared fixtures: the command line the package is checked against, and a scratch folder.
 
 The package and the command line are two faces of one core; these tests hold them to the same
-documents. The command line is the workspace's debug build (`cargo build --bin edla`, which
-`cargo test` has made by the time CI runs this), or the binary named by ``EDLA_CLI``.
+documents. The command line is the workspace's debug build (as `cargo test` builds it, which CI has
+run by then), or the binary named by ``EDLA_CLI``.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ def _cli_path() -> Path:
         return Path(named)
     path = REPO / "target" / "debug" / "edla"
     if not path.exists():
-        subprocess.run(["cargo", "build", "-q", "--bin", "edla"], cwd=REPO, check=True)
+        subprocess.run(["cargo", "test", "-q", "--no-run", "--test", "cli"], cwd=REPO, check=True)
     return path
 
 
@@ -55,7 +55,7 @@ class Cli:
 @pytest.fixture(scope="session")
 def cli() -> Cli:
     path = _cli_path()
-    assert path.exists(), f"no edla binary at {path}: run `cargo build --bin edla`"
+    assert path.exists(), f"no edla binary at {path}: run `cargo test --no-run --test cli`"
     return Cli(path)
 
 

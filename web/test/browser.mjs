@@ -395,6 +395,31 @@ async function main() {
       await page.close();
     }
 
+    // "Solve for" in the page (`solve=flight_path_deg,peak_deceleration_g,8`): the angle for
+    // 8 g found a run per step by the same pump, the command line's answer (−6.03133°) within
+    // the search's tolerance (8e-6 g), the request kept in the address.
+    {
+      const q = '?preset=fire-ii&view=plots&solve=flight_path_deg,peak_deceleration_g,8';
+      const { page, errors, info } = await open(context, q);
+      check(info.ready, `${q}: first frame painted`, info.error || '');
+      const t0 = Date.now();
+      const read = () => page.evaluate(() => [window.edla.get('peak_deceleration_g'), window.edla.get('flight_path_deg')]);
+      let [g, gamma] = await read();
+      while (Math.abs(g - 8) > 8e-6 && Date.now() - t0 < 30000) {
+        await new Promise((r) => setTimeout(r, 100));
+        [g, gamma] = await read();
+      }
+      const secs = (Date.now() - t0) / 1000;
+      check(Math.abs(g - 8) <= 8e-6 && Math.abs(gamma + 6.0313326) < 1e-5, 'solve for: the angle for 8 g is found in the page', `peak ${g} g at ${gamma}° after ${secs.toFixed(2)} s`);
+      await new Promise((r) => setTimeout(r, 800));
+      check(page.url().includes('solve=flight_path_deg'), 'the solve request stays in the address', page.url());
+      const file = join(OUT, 'solve.png');
+      await page.screenshot({ path: file });
+      console.log(`     screenshot: ${file}`);
+      check(errors.length === 0, `${q}: no console errors`, errors.join(' | '));
+      await page.close();
+    }
+
     const d = diffFraction(shots[-8], shots[-30], PLOTS);
     check(d > 0.01, 'plots differ between flight_path_deg=-8 and -30', `${(d * 100).toFixed(1)} % of plot pixels differ`);
 
