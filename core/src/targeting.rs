@@ -4,8 +4,8 @@
 //!
 //! - a forward-difference Jacobian (one flight per input, the step 1e-6 of the input's size,
 //!   taken inwards at a bound),
-//! - the least-squares, minimum-norm step of J δx = −r (SVD: as many targets as inputs, fewer,
-//!   or more),
+//! - the step of the damped normal equations (JᵀJ + μI) δx = −Jᵀr, μ tiny: Newton's for as
+//!   many targets as inputs, least squares for more, least norm for fewer (Cholesky),
 //! - the step kept inside the bounds (each input clamped to its bound) and halved until the
 //!   largest scaled residual falls (at most [`HALVINGS`] times): when no halving helps, the
 //!   target is out of reach from here, and the closest run found is the answer.
@@ -13,8 +13,6 @@
 //! The flights are the caller's (`eval`): the command line edits the scenario text by key and
 //! flies it, reading the outputs from the summary; a flight that fails (an input refused, an
 //! output missing from that run) stops the search with its message.
-
-use nalgebra::{DMatrix, DVector};
 
 /// The most times a step is halved before the search gives up.
 pub const HALVINGS: usize = 6;
@@ -94,14 +92,13 @@ impl Solution {
     }
 }
 
-fn residual(y: &[f64], p: &Problem) -> (DVector<f64>, f64) {
-    let r = DVector::from_iterator(
-        y.len(),
-        y.iter()
-            .zip(&p.targets)
-            .zip(&p.tolerances)
-            .map(|((y, t), tol)| (y - t) / tol),
-    );
+fn residual(y: &[f64], p: &Problem) -> (Vec<f64>, f64) {
+    let r: Vec<f64> = y
+        .iter()
+        .zip(&p.targets)
+        .zip(&p.tolerances)
+        .map(|((y, t), tol)| (y - t) / tol)
+        .collect();
     let worst = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     (r, worst)
 }
@@ -128,11 +125,11 @@ pub struct Search {
     /// The iterate.
     x: Vec<f64>,
     /// The scaled residual at the iterate, and its largest magnitude.
-    r: DVector<f64>,
+    r: Vec<f64>,
     worst: f64,
-    /// The Jacobian being filled, and the Newton step once it is.
-    jac: DMatrix<f64>,
-    step: DVector<f64>,
+    /// The Jacobian being filled (targets × inputs, row by row), and the step once it is.
+    jac: Vec<f64>,
+    step: Vec<f64>,
     iterations: Vec<Iteration>,
     flights: usize,
     stop: Option<Stop>,
@@ -147,10 +144,10 @@ impl Search {
             problem,
             phase: Phase::Start,
             x,
-            r: DVector::zeros(m),
+            r: vec![0.0; m],
             worst: f64::INFINITY,
-            jac: DMatrix::zeros(m, n),
-            step: DVector::zeros(n),
+            jac: vec![0.0; m * n],
+            step: vec![0.0; n],
             iterations: Vec::new(),
             flights: 0,
             stop: None,
@@ -186,22 +183,25 @@ impl Search {
                 self.after_accept();
             }
             Phase::Jacobian { j, h } => {
-                self.jac.set_column(j, &((r - &self.r) / h));
+                let n = self.x.len();
+                for (i, (ri, r0)) in r.iter().zip(&self.r).enumerate() {
+                    self.jac[i * n + j] = (ri - r0) / h;
+                }
                 if j + 1 < self.x.len() {
                     self.phase = Phase::Jacobian {
                         j: j + 1,
                         h: self.fd_step(j + 1),
                     };
                 } else {
-                    match self.jac.clone().svd(true, true).solve(&(-&self.r), 1e-12) {
-                        Ok(step) => {
+                    match gauss_newton_step(&self.jac, &self.r, self.x.len()) {
+                        Some(step) => {
                             self.step = step;
                             self.phase = Phase::LineSearch {
                                 scale: 1.0,
                                 halvings: 0,
                             };
                         }
-                        Err(_) => self.finish(Stop::Stalled),
+                        None => self.finish(Stop::Stalled),
                     }
                 }
             }
@@ -290,6 +290,56 @@ impl Search {
             .collect();
         clamp(&t, &self.problem)
     }
+}
+
+/// The step δ of the damped normal equations (JᵀJ + μI) δ = −Jᵀr, μ = 1e-12 of JᵀJ's largest
+/// diagonal entry: Newton's step for as many targets as inputs (J invertible), the
+/// least-squares step for more targets, the least-norm one for fewer (the damping picks it).
+/// `jac` is targets × inputs (`n` inputs), row by row. A Cholesky factorisation written out
+/// here rather than nalgebra's dynamic matrices: the browser's module carries this search, and
+/// nalgebra's SVD or Cholesky on `DMatrix` added 9–16 kB to it compressed (the page's budget
+/// is 3 MB). `None` when JᵀJ is zero, not finite or not positive definite.
+fn gauss_newton_step(jac: &[f64], r: &[f64], n: usize) -> Option<Vec<f64>> {
+    let m = r.len();
+    let mut a = vec![0.0; n * n];
+    let mut b = vec![0.0; n];
+    for i in 0..m {
+        let row = &jac[i * n..(i + 1) * n];
+        for (p, jp) in row.iter().enumerate() {
+            b[p] -= jp * r[i];
+            for (q, jq) in row.iter().enumerate() {
+                a[p * n + q] += jp * jq;
+            }
+        }
+    }
+    let scale = (0..n).fold(0.0f64, |s, k| s.max(a[k * n + k].abs()));
+    if !(scale.is_finite() && scale > 0.0) {
+        return None;
+    }
+    for k in 0..n {
+        a[k * n + k] += 1e-12 * scale;
+    }
+    // A = L Lᵀ, L in the lower triangle of `a`.
+    for j in 0..n {
+        let d = a[j * n + j] - (0..j).map(|k| a[j * n + k] * a[j * n + k]).sum::<f64>();
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let s = a[i * n + j] - (0..j).map(|k| a[i * n + k] * a[j * n + k]).sum::<f64>();
+            a[i * n + j] = s / d;
+        }
+    }
+    // L y = b, then Lᵀ δ = y.
+    for i in 0..n {
+        b[i] = (b[i] - (0..i).map(|k| a[i * n + k] * b[k]).sum::<f64>()) / a[i * n + i];
+    }
+    for i in (0..n).rev() {
+        b[i] = (b[i] - (i + 1..n).map(|k| a[k * n + i] * b[k]).sum::<f64>()) / a[i * n + i];
+    }
+    b.iter().all(|v| v.is_finite()).then_some(b)
 }
 
 fn clamp(x: &[f64], p: &Problem) -> Vec<f64> {
