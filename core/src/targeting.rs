@@ -20,6 +20,13 @@ pub const HALVINGS: usize = 6;
 /// Relative size of the forward-difference step.
 pub const FD_STEP: f64 = 1e-6;
 
+/// How close an output must come to its target when nothing else is asked: 1e-6 of the target
+/// (absolute under a target of 1). The command line's, the app's and the Python package's.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// The most Newton iterations when nothing else is asked.
+pub const DEFAULT_MAX_ITERATIONS: usize = 20;
+
 /// A flight of the search: the inputs in, the outputs (in the targets' order) out, or why not.
 pub type Flight<'a> = dyn FnMut(&[f64]) -> Result<Vec<f64>, String> + 'a;
 
@@ -36,6 +43,30 @@ pub struct Problem {
     pub tolerances: Vec<f64>,
     /// The most Newton iterations.
     pub max_iterations: usize,
+}
+
+impl Problem {
+    /// Inputs bounded by `lo` and `hi`, outputs to meet `targets` each within `relative` of the
+    /// target (absolute under a target of 1).
+    pub fn new(
+        lo: Vec<f64>,
+        hi: Vec<f64>,
+        targets: Vec<f64>,
+        relative: f64,
+        max_iterations: usize,
+    ) -> Self {
+        let tolerances = targets
+            .iter()
+            .map(|t| relative * t.abs().max(1.0))
+            .collect();
+        Self {
+            lo,
+            hi,
+            targets,
+            tolerances,
+            max_iterations,
+        }
+    }
 }
 
 /// One point of the search: the inputs, the outputs, and the largest |y − y*| / tol.

@@ -247,8 +247,8 @@ def target(
     scenario: Scenario | str,
     vary: Sequence[str] | str,
     to: Mapping[str, float],
-    tolerance: float = 1e-6,
-    max_iterations: int = 20,
+    tolerance: float | None = None,
+    max_iterations: int | None = None,
 ) -> dict[str, Any]:
     """Shooting: the keys of ``vary`` (the parameter table's, in the file's units, within their
     ranges; the search starts from the scenario's values) moved until each output of ``to`` (a
@@ -257,10 +257,16 @@ def target(
     Jacobian. Returns ``edla target --json``'s document: ``converged``, ``iterations`` (inputs,
     outputs, residual), ``solution``, ``summary`` (the simulate JSON of the solution) and, for a
     target out of reach, ``message`` with the closest run found. Ctrl-C stops it."""
+    # Unset: the command line's defaults (1e-6, 20 iterations), from the native module.
+    options: dict[str, Any] = {}
+    if tolerance is not None:
+        options["tolerance"] = float(tolerance)
+    if max_iterations is not None:
+        options["max_iterations"] = int(max_iterations)
     keys = [vary] if isinstance(vary, str) else list(vary)
     goals = [(str(k), float(v)) for k, v in to.items()]
     return json.loads(
-        _edla.target_json(_scenario(scenario), keys, goals, float(tolerance), int(max_iterations))
+        _edla.target_json(_scenario(scenario), keys, goals, **options)
     )
 
 

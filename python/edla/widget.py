@@ -19,7 +19,6 @@ import json
 import mimetypes
 import os
 import threading
-
 import urllib.parse
 import uuid
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -77,7 +76,8 @@ class _Handler(BaseHTTPRequestHandler):
         elif parts[:1] == ["bundle"]:
             root = self.server.bundle.resolve()
             path = (root / "/".join(parts[1:] or ["index.html"])).resolve()
-            if root not in path.parents and path != root or not path.is_file():
+            inside = path == root or root in path.parents
+            if not inside or not path.is_file():
                 self._send(404, b"not found", "text/plain")
                 return
             kind = {".wasm": "application/wasm", ".js": "text/javascript",

@@ -7,11 +7,32 @@ use edla::cli::staging::{StagingArgs, solve};
 use edla::cli::target::{TargetArgs, target_until};
 use edla::cli::{CliError, ScenarioSource};
 use edla::sim::compare;
+use edla::sim::targeting::{DEFAULT_MAX_ITERATIONS, DEFAULT_TOLERANCE};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::errors::value_error;
 use crate::scenario::Scenario;
+
+/// Runs `f` with the interpreter free, handing it `stop`: whether Ctrl-C was pressed (the
+/// interpreter taken back for a moment to ask). A pressed Ctrl-C is raised after `f` returns.
+fn interruptible<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce(&mut dyn FnMut() -> bool) -> T + Send,
+) -> PyResult<T> {
+    let mut interrupted: Option<PyErr> = None;
+    let out = py.detach(|| {
+        f(&mut || {
+            Python::attach(|py| py.check_signals())
+                .map_err(|e| interrupted = Some(e))
+                .is_err()
+        })
+    });
+    match interrupted {
+        Some(e) => Err(e),
+        None => Ok(out),
+    }
+}
 
 fn to_text(v: &serde_json::Value) -> PyResult<String> {
     serde_json::to_string(v).map_err(|e| PyValueError::new_err(e.to_string()))
@@ -92,10 +113,7 @@ pub fn corridor_json(
     beta_ratio: Option<f64>,
 ) -> PyResult<String> {
     let a = CorridorArgs {
-        source: ScenarioSource {
-            file: None,
-            preset: None,
-        },
+        source: ScenarioSource::default(),
         apoapsis_km,
         bracket_deg: vec![bracket_deg.0, bracket_deg.1],
         drag_modulation: beta_ratio.is_some(),
@@ -105,17 +123,7 @@ pub fn corridor_json(
     };
     let sc = scenario.inner.clone();
     // Ctrl-C is heard between the bisection's passes (each one flight).
-    let mut interrupted: Option<PyErr> = None;
-    let found = py.detach(|| {
-        corridor_until(&sc, &a, &mut || {
-            Python::attach(|py| py.check_signals())
-                .map_err(|e| interrupted = Some(e))
-                .is_err()
-        })
-    });
-    if let Some(e) = interrupted {
-        return Err(e);
-    }
+    let found = interruptible(py, |stop| corridor_until(&sc, &a, stop))?;
     match found.map_err(|e: CliError| value_error(&e))? {
         Some((_, _, doc)) => to_text(&doc),
         None => Err(PyValueError::new_err("corridor: stopped")),
@@ -128,7 +136,7 @@ pub fn corridor_json(
 /// (`converged`, `iterations`, `solution`, `summary`, and `message` for a target out of reach).
 /// Ctrl-C stops it before its next flight.
 #[pyfunction]
-#[pyo3(signature = (scenario, vary, to, tolerance = 1e-6, max_iterations = 20))]
+#[pyo3(signature = (scenario, vary, to, tolerance = DEFAULT_TOLERANCE, max_iterations = DEFAULT_MAX_ITERATIONS))]
 pub fn target_json(
     py: Python<'_>,
     scenario: &Scenario,
@@ -138,10 +146,7 @@ pub fn target_json(
     max_iterations: usize,
 ) -> PyResult<String> {
     let a = TargetArgs {
-        source: ScenarioSource {
-            file: None,
-            preset: None,
-        },
+        source: ScenarioSource::default(),
         vary,
         to: to.iter().map(|(k, v)| format!("{k}={v:?}")).collect(),
         tolerance,
@@ -150,16 +155,6 @@ pub fn target_json(
         png: None,
     };
     let (text, dir) = (scenario.text.clone(), scenario.dir.clone());
-    let mut interrupted: Option<PyErr> = None;
-    let found = py.detach(|| {
-        target_until(&text, dir.as_deref(), &a, &mut || {
-            Python::attach(|py| py.check_signals())
-                .map_err(|e| interrupted = Some(e))
-                .is_err()
-        })
-    });
-    if let Some(e) = interrupted {
-        return Err(e);
-    }
+    let found = interruptible(py, |stop| target_until(&text, dir.as_deref(), &a, stop))?;
     to_text(&found.map_err(|e: CliError| value_error(&e))?.doc)
 }

@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 
 use edla::sim::dispersion::{
-    DEFAULT_RUNS, Dispersions, MAX_RUNS, MonteCarlo as Campaign, RunResult,
+    DEFAULT_RUNS, Dispersions, MAX_RUNS, MAX_THREADS, MonteCarlo as Campaign, RunResult,
 };
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -50,11 +50,7 @@ fn campaign_of(
     seed: Option<u64>,
     footprint_probability: Option<f64>,
 ) -> PyResult<Campaign> {
-    let mut d = sc
-        .inner
-        .dispersions
-        .clone()
-        .unwrap_or_else(|| Dispersions::default_for(&sc.inner));
+    let mut d = Dispersions::of(&sc.inner);
     d.runs = runs;
     if let Some(s) = seed {
         d.seed = s;
@@ -108,7 +104,7 @@ pub fn montecarlo(
     };
     let start = in_range("start", start, 0, (MAX_RUNS - runs) as i64)?;
     let threads = match threads {
-        Some(t) => in_range("threads", t, 1, 256)?,
+        Some(t) => in_range("threads", t, 1, MAX_THREADS as i64)?,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let sc = scenario.clone();

@@ -5,8 +5,8 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use edla::cli::{ScenarioSource, read_scenario_file, scenario_in_folder};
-use edla::sim::scenario::{DEFAULT_PRESET, PRESETS, edit, preset};
+use edla::cli::{preset_of, read_scenario_file, scenario_in_folder};
+use edla::sim::scenario::{DEFAULT_PRESET, PRESETS, edit};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -38,11 +38,8 @@ impl Scenario {
         origin: String,
         prefix: Option<&str>,
     ) -> PyResult<Self> {
-        let sc = match &dir {
-            Some(d) => scenario_in_folder(&text, d),
-            None => edla::sim::Scenario::from_toml(&text, None),
-        }
-        .map_err(|e| scenario_error(py, &e, prefix))?;
+        let sc = scenario_in_folder(&text, dir.as_deref())
+            .map_err(|e| scenario_error(py, &e, prefix))?;
         Ok(Self {
             text,
             dir,
@@ -59,17 +56,9 @@ impl Scenario {
     #[staticmethod]
     #[pyo3(signature = (id = DEFAULT_PRESET))]
     fn from_preset(py: Python<'_>, id: &str) -> PyResult<Self> {
-        let Some(p) = preset(id) else {
-            // The command line's message for `--preset`.
-            let e = ScenarioSource {
-                file: None,
-                preset: Some(id.to_string()),
-            }
-            .load()
-            .err()
-            .map_or_else(|| format!("unknown preset {id:?}"), |e| e.line());
-            return Err(keyed_error(py, &e, "preset", "unknown_preset"));
-        };
+        // An unknown id: the command line's message for `--preset`.
+        let p = preset_of(Some(id))
+            .map_err(|e| keyed_error(py, &e.line(), "preset", "unknown_preset"))?;
         Self::parse(
             py,
             p.toml.to_string(),
@@ -204,17 +193,10 @@ fn to_toml(key: &str, v: &Bound<'_, PyAny>, numeric: bool) -> PyResult<toml::Val
     if v.is_instance_of::<PyString>() {
         return Ok(toml::Value::String(v.extract()?));
     }
-    if let Ok(list) = v.cast::<PyList>() {
-        return list
-            .iter()
-            .map(|x| to_toml(key, &x, numeric))
-            .collect::<PyResult<Vec<_>>>()
-            .map(toml::Value::Array);
-    }
-    if let Ok(t) = v.cast::<PyTuple>() {
-        return t
-            .iter()
-            .map(|x| to_toml(key, &x, numeric))
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        return v
+            .try_iter()?
+            .map(|x| to_toml(key, &x?, numeric))
             .collect::<PyResult<Vec<_>>>()
             .map(toml::Value::Array);
     }

@@ -146,11 +146,7 @@ impl McRun {
 impl AppState {
     /// Starts a Monte Carlo of `runs` runs of the current scenario.
     pub fn start_monte_carlo(&mut self, runs: usize) {
-        let mut d = self
-            .scenario
-            .dispersions
-            .clone()
-            .unwrap_or_else(|| Dispersions::default_for(&self.scenario));
+        let mut d = Dispersions::of(&self.scenario);
         d.runs = runs.clamp(1, MAX_APP_RUNS);
         let open_loop = (self.monte_carlo_open_loop
             && self.scenario.world.entry_guidance.is_some())

@@ -16,9 +16,9 @@ use crate::sim::targeting::{Problem, Search, Stop};
 
 /// How close the output must come, relative to its target (absolute under 1): the command
 /// line's default.
-pub const TOLERANCE: f64 = 1e-6;
-/// The most Newton iterations.
-pub const MAX_ITERATIONS: usize = 20;
+pub const TOLERANCE: f64 = crate::sim::targeting::DEFAULT_TOLERANCE;
+/// The most Newton iterations: the command line's default.
+pub const MAX_ITERATIONS: usize = crate::sim::targeting::DEFAULT_MAX_ITERATIONS;
 
 /// What to solve for: an input, an output and its target.
 #[derive(Debug, Clone, Copy, PartialEq)]

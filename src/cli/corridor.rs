@@ -172,7 +172,7 @@ fn corridor_png(
     bracket_rad: (f64, f64),
     path: &std::path::Path,
 ) -> Result<(), CliError> {
-    use crate::render::{Figure, Gpu, OffscreenRenderer, Theme, ThemeKind};
+    use crate::render::{Figure, Theme, ThemeKind};
     let fig = Figure::corridor(
         sc,
         c,
@@ -180,14 +180,7 @@ fn corridor_png(
         Theme::new(ThemeKind::Light),
         crate::i18n::Lang::En,
     );
-    let gpu = Gpu::headless().map_err(|e| CliError(format!("--png: {e}")))?;
-    let mut r =
-        OffscreenRenderer::new(&gpu, 1600, 900, 4).map_err(|e| CliError(format!("--png: {e}")))?;
-    let img = r
-        .render(&gpu, &fig)
-        .map_err(|e| CliError(format!("--png: {e}")))?;
-    img.save_png(path)
-        .map_err(|e| CliError(format!("--png: {e}")))
+    super::render::write_figure_png(&fig, (1600, 900), path, "--png")
 }
 
 /// An exit apoapsis in words: its altitude, or that it escapes or never leaves.

@@ -87,8 +87,9 @@ pub enum Command {
     },
 }
 
-/// Where the scenario comes from.
-#[derive(Debug, Args)]
+/// Where the scenario comes from (`Default`: neither, the default preset; for the callers that
+/// hand a command's arguments a scenario of their own, as the Python package does).
+#[derive(Debug, Default, Args)]
 pub struct ScenarioSource {
     /// Scenario file (TOML).
     #[arg(conflicts_with = "preset")]
@@ -139,13 +140,7 @@ impl ScenarioSource {
                 read_scenario_file(path)?,
                 Some(path.parent().map(Path::to_path_buf).unwrap_or_default()),
             )),
-            (None, id) => {
-                let id = id.as_deref().unwrap_or(DEFAULT_PRESET);
-                match preset(id) {
-                    Some(p) => Ok((p.toml.to_string(), None)),
-                    None => self.load().map(|_| (String::new(), None)),
-                }
-            }
+            (None, id) => Ok((preset_of(id.as_deref())?.toml.to_string(), None)),
         }
     }
 
@@ -153,24 +148,27 @@ impl ScenarioSource {
     pub fn load(&self) -> Result<Scenario, CliError> {
         match (&self.file, &self.preset) {
             (Some(path), _) => load_file(path),
-            (None, id) => {
-                let id = id.as_deref().unwrap_or(DEFAULT_PRESET);
-                let p = preset(id).ok_or_else(|| {
-                    CliError(format!(
-                        "--preset: unknown preset {id:?} (allowed: {})",
-                        PRESETS.map(|p| p.id).join(", ")
-                    ))
-                })?;
-                Ok(p.scenario())
-            }
+            (None, id) => Ok(preset_of(id.as_deref())?.scenario()),
         }
     }
+}
+
+/// The preset `id` (the default one for `None`); an unknown id is `--preset`'s error, listing
+/// the ids.
+pub fn preset_of(id: Option<&str>) -> Result<&'static crate::sim::scenario::Preset, CliError> {
+    let id = id.unwrap_or(DEFAULT_PRESET);
+    preset(id).ok_or_else(|| {
+        CliError(format!(
+            "--preset: unknown preset {id:?} (allowed: {})",
+            PRESETS.map(|p| p.id).join(", ")
+        ))
+    })
 }
 
 /// Reads a scenario file; `atmosphere.file` is resolved relative to its folder.
 pub fn load_file(path: &Path) -> Result<Scenario, CliError> {
     let text = read_scenario_file(path)?;
-    scenario_in_folder(&text, path.parent().unwrap_or(Path::new("")))
+    scenario_in_folder(&text, Some(path.parent().unwrap_or(Path::new(""))))
         .map_err(|e| CliError(format!("{}: {e}", path.display())))
 }
 
@@ -194,11 +192,15 @@ pub fn read_scenario_file(path: &Path) -> Result<String, CliError> {
     Ok(text)
 }
 
-/// Scenario text validated with the files it names (`atmosphere.file`) read from `dir`.
+/// Scenario text validated with the files it names (`atmosphere.file`) read from `dir`; with
+/// no folder (a preset's text, TOML from a program) such a file is an error naming it.
 pub fn scenario_in_folder(
     text: &str,
-    dir: &Path,
+    dir: Option<&Path>,
 ) -> Result<Scenario, crate::sim::scenario::ScenarioError> {
+    let Some(dir) = dir else {
+        return Scenario::from_toml(text, None);
+    };
     let dir = dir.to_path_buf();
     let reader = move |rel: &str| -> Result<String, String> {
         std::fs::read_to_string(dir.join(rel)).map_err(|e| e.to_string())

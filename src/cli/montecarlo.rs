@@ -11,8 +11,8 @@ use rayon::prelude::*;
 
 use super::{CliError, ScenarioSource, write};
 use crate::sim::dispersion::{
-    CAPTURE_OUTCOMES, Dispersions, MAX_RUNS, MISS_OUTCOMES, MonteCarlo, OUTCOMES, RunResult,
-    statistics,
+    CAPTURE_OUTCOMES, Dispersions, MAX_RUNS, MAX_THREADS, MISS_OUTCOMES, MonteCarlo, OUTCOMES,
+    RunResult, statistics,
 };
 
 /// `edla montecarlo`.
@@ -76,10 +76,7 @@ pub fn run_parallel(
 pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
     let sc = a.source.load()?;
     let from_file = sc.dispersions.is_some();
-    let mut d = sc
-        .dispersions
-        .clone()
-        .unwrap_or_else(|| Dispersions::default_for(&sc));
+    let mut d = Dispersions::of(&sc);
     if let Some(n) = a.runs {
         if n == 0 || n > MAX_RUNS as u64 {
             return Err(CliError(format!(
@@ -92,9 +89,9 @@ pub fn run(a: &MonteCarloArgs) -> Result<String, CliError> {
         d.seed = s;
     }
     let threads = match a.threads {
-        Some(t) if !(1..=256).contains(&t) => {
+        Some(t) if !(1..=MAX_THREADS).contains(&t) => {
             return Err(CliError(format!(
-                "--threads: {t} is out of range: allowed [1, 256]"
+                "--threads: {t} is out of range: allowed [1, {MAX_THREADS}]"
             )));
         }
         Some(t) => t,
@@ -327,7 +324,7 @@ pub fn footprint_image(
     results: &[RunResult],
     open: Option<(&MonteCarlo, &[RunResult])>,
 ) -> Result<crate::render::Image, CliError> {
-    use crate::render::{Figure, OffscreenRenderer, Theme, ThemeKind, View};
+    use crate::render::{Figure, Theme, ThemeKind, View};
     let nominal = mc.base.run();
     let faint: Vec<_> = results
         .iter()
@@ -349,8 +346,6 @@ pub fn footprint_image(
         ),
         None => Figure::monte_carlo(&nominal, mc, results, &faint, View::All, theme, lang),
     };
-    let mut r = OffscreenRenderer::new(gpu, 1600, 900, 4)
-        .map_err(|e| CliError(format!("footprint.png: {e}")))?;
-    r.render(gpu, &fig)
+    super::render::figure_image(gpu, &fig, (1600, 900))
         .map_err(|e| CliError(format!("footprint.png: {e}")))
 }

@@ -182,10 +182,7 @@ impl RenderArgs {
     /// The default figure's options, writing to `out` (used by `simulate --png`).
     pub fn defaults_for(out: PathBuf) -> Self {
         Self {
-            source: ScenarioSource {
-                file: None,
-                preset: None,
-            },
+            source: ScenarioSource::default(),
             out,
             size: (1600, 900),
             view: ViewArg::All,
@@ -317,4 +314,34 @@ pub fn check_time(traj: &Trajectory, time: Option<f64>) -> Result<(), CliError> 
         ))),
         _ => Ok(()),
     }
+}
+
+/// `fig` drawn offscreen on `gpu` at `width`×`height` px with 4× multisampling (the figures
+/// the command line writes besides `edla render`'s: corridor, Monte Carlo, targeting).
+pub fn figure_image(
+    gpu: &Gpu,
+    fig: &Figure,
+    (width, height): (u32, u32),
+) -> Result<crate::render::Image, CliError> {
+    let mut r =
+        OffscreenRenderer::new(gpu, width, height, 4).map_err(|e| CliError(e.to_string()))?;
+    r.render(gpu, fig).map_err(|e| CliError(e.to_string()))
+}
+
+/// [`figure_image`] on the headless device, written to `path` (its folder created); the errors
+/// name `flag`.
+pub fn write_figure_png(
+    fig: &Figure,
+    size: (u32, u32),
+    path: &std::path::Path,
+    flag: &str,
+) -> Result<(), CliError> {
+    let fail = |e: &dyn std::fmt::Display| CliError(format!("{flag}: {e}"));
+    let gpu = Gpu::headless().map_err(|e| fail(&e))?;
+    let img = figure_image(&gpu, fig, size).map_err(|e| fail(&e))?;
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)
+            .map_err(|e| CliError(format!("{flag} {}: cannot create folder: {e}", d.display())))?;
+    }
+    img.save_png(path).map_err(|e| fail(&e))
 }

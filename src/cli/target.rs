@@ -34,10 +34,10 @@ pub struct TargetArgs {
     )]
     pub to: Vec<String>,
     /// How close each output must come, relative to its target (absolute under a target of 1).
-    #[arg(long, value_name = "REL", default_value_t = 1e-6)]
+    #[arg(long, value_name = "REL", default_value_t = targeting::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
     /// The most Newton iterations.
-    #[arg(long, value_name = "N", default_value_t = 20)]
+    #[arg(long, value_name = "N", default_value_t = targeting::DEFAULT_MAX_ITERATIONS)]
     pub max_iterations: usize,
     /// Write the search (every iteration, the solution and its summary) as JSON to this file.
     #[arg(long, value_name = "OUT")]
@@ -127,11 +127,7 @@ pub fn target_until(
         )));
     }
     let fly_text = |t: &str| -> Result<(crate::sim::Scenario, serde_json::Value), String> {
-        let sc = match dir {
-            Some(d) => super::scenario_in_folder(t, d),
-            None => crate::sim::Scenario::from_toml(t, None),
-        }
-        .map_err(|e| e.to_string())?;
+        let sc = super::scenario_in_folder(t, dir).map_err(|e| e.to_string())?;
         let traj = sc.run();
         Ok((sc, crate::words::summary_json(&traj)))
     };
@@ -177,29 +173,23 @@ pub fn target_until(
         }
         targets.push(Target { path, value });
     }
-    let problem = Problem {
-        lo: rows.iter().map(|r| lower_bound(r)).collect(),
-        hi: rows.iter().map(|r| r.range.hi).collect(),
-        targets: targets.iter().map(|t| t.value).collect(),
-        tolerances: targets
-            .iter()
-            .map(|t| a.tolerance * t.value.abs().max(1.0))
-            .collect(),
-        max_iterations: a.max_iterations,
-    };
+    let problem = Problem::new(
+        rows.iter().map(|r| lower_bound(r)).collect(),
+        rows.iter().map(|r| r.range.hi).collect(),
+        targets.iter().map(|t| t.value).collect(),
+        a.tolerance,
+        a.max_iterations,
+    );
     let keys = a.vary.clone();
+    // Every flight's summary, by its inputs: the solution's is one of them (not flown again).
+    let mut flown: Vec<(Vec<f64>, serde_json::Value)> = Vec::new();
     let mut eval = |x: &[f64]| -> Result<Vec<f64>, String> {
         if stop() {
             return Err("stopped".into());
         }
-        let values: Vec<(String, toml::Value)> = keys
-            .iter()
-            .zip(x)
-            .map(|(k, v)| (k.clone(), toml::Value::Float(*v)))
-            .collect();
-        let edited = edit::with_values(text, &values).map_err(|e| e.to_string())?;
+        let edited = with_inputs(text, &keys, x).map_err(|e| e.to_string())?;
         let (_, doc) = fly_text(&edited)?;
-        targets
+        let y = targets
             .iter()
             .map(|t| {
                 number_at_path(&doc, &t.path).ok_or_else(|| {
@@ -211,23 +201,20 @@ pub fn target_until(
                     )
                 })
             })
-            .collect()
+            .collect();
+        flown.push((x.to_vec(), doc));
+        y
     };
     let t0 = std::time::Instant::now();
     let sol =
         targeting::solve(&x0, &problem, &mut eval).map_err(|e| CliError(format!("target: {e}")))?;
     let solve_s = t0.elapsed().as_secs_f64();
     let best = sol.best();
-    let solution_text = edit::with_values(
-        text,
-        &keys
-            .iter()
-            .zip(&best.x)
-            .map(|(k, v)| (k.clone(), toml::Value::Float(*v)))
-            .collect::<Vec<_>>(),
-    )
-    .map_err(|e| CliError(e.to_string()))?;
-    let (_, summary) = fly_text(&solution_text).map_err(CliError)?;
+    let summary = flown
+        .into_iter()
+        .find(|(x, _)| *x == best.x)
+        .map(|(_, doc)| doc)
+        .ok_or_else(|| CliError("target: the solution was never flown".into()))?;
     let converged = sol.stop == Stop::Converged;
     let message = if converged {
         String::new()
@@ -396,8 +383,18 @@ fn report_text(name: &str, keys: &[String], targets: &[Target], sol: &Solution) 
     o
 }
 
+/// `text` with each key of `keys` set to its value in `x` (file units).
+fn with_inputs(text: &str, keys: &[String], x: &[f64]) -> Result<String, edit::EditError> {
+    let values: Vec<(String, toml::Value)> = keys
+        .iter()
+        .zip(x)
+        .map(|(k, v)| (k.clone(), toml::Value::Float(*v)))
+        .collect();
+    edit::with_values(text, &values)
+}
+
 /// The figure of `--png`: the solution's plots with each earlier iterate of `doc` overlaid,
-/// labelled by its inputs.
+/// labelled by its inputs (the trajectories flown again: the search keeps only summaries).
 #[cfg(feature = "render")]
 fn iterations_png(
     text: &str,
@@ -406,39 +403,33 @@ fn iterations_png(
     doc: &serde_json::Value,
     path: &Path,
 ) -> Result<(), CliError> {
-    use crate::render::{Figure, FigureOptions, Gpu, OffscreenRenderer, Theme, ThemeKind, View};
-    let fly = |inputs: &serde_json::Value| -> Result<(crate::sim::Scenario, crate::sim::Trajectory), CliError> {
-        let values: Vec<(String, toml::Value)> = keys
-            .iter()
-            .map(|k| (k.clone(), toml::Value::Float(inputs[k].as_f64().unwrap_or(f64::NAN))))
-            .collect();
-        let edited = edit::with_values(text, &values).map_err(|e| CliError(e.to_string()))?;
-        let sc = match dir {
-            Some(d) => super::scenario_in_folder(&edited, d),
-            None => crate::sim::Scenario::from_toml(&edited, None),
-        }
-        .map_err(|e| CliError(format!("--png: {e}")))?;
-        let t = sc.run();
-        Ok((sc, t))
+    use crate::render::{Figure, FigureOptions, Theme, ThemeKind, View};
+    let inputs_of = |point: &serde_json::Value| -> Vec<f64> {
+        keys.iter()
+            .map(|k| point["inputs"][k].as_f64().unwrap_or(f64::NAN))
+            .collect()
+    };
+    let fly = |x: &[f64]| -> Result<crate::sim::Trajectory, CliError> {
+        let edited = with_inputs(text, keys, x).map_err(|e| CliError(e.to_string()))?;
+        let sc =
+            super::scenario_in_folder(&edited, dir).map_err(|e| CliError(format!("--png: {e}")))?;
+        Ok(sc.run())
     };
     let iterations = doc["iterations"].as_array().cloned().unwrap_or_default();
-    let (_, solution) = fly(&doc["solution"]["inputs"])?;
+    let solution = fly(&inputs_of(&doc["solution"]))?;
     let mut earlier = Vec::new();
     for it in iterations.iter().take(iterations.len().saturating_sub(1)) {
-        let (_, t) = fly(&it["inputs"])?;
+        let x = inputs_of(it);
         let label = format!(
             "iteration {}: {}",
             it["iteration"],
             keys.iter()
-                .map(|k| format!(
-                    "{} {:.4}",
-                    k.rsplit('.').next().unwrap_or(k),
-                    it["inputs"][k].as_f64().unwrap_or(f64::NAN)
-                ))
+                .zip(&x)
+                .map(|(k, v)| format!("{} {v:.4}", k.rsplit('.').next().unwrap_or(k)))
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        earlier.push((label, t));
+        earlier.push((label, fly(&x)?));
     }
     let refs: Vec<(String, &crate::sim::Trajectory)> =
         earlier.iter().map(|(l, t)| (l.clone(), t)).collect();
@@ -450,16 +441,5 @@ fn iterations_png(
         Theme::new(ThemeKind::Light),
         &FigureOptions::default(),
     );
-    let gpu = Gpu::headless().map_err(|e| CliError(format!("--png: {e}")))?;
-    let mut r =
-        OffscreenRenderer::new(&gpu, 1600, 900, 4).map_err(|e| CliError(format!("--png: {e}")))?;
-    let img = r
-        .render(&gpu, &fig)
-        .map_err(|e| CliError(format!("--png: {e}")))?;
-    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(d)
-            .map_err(|e| CliError(format!("--png {}: cannot create folder: {e}", d.display())))?;
-    }
-    img.save_png(path)
-        .map_err(|e| CliError(format!("--png: {e}")))
+    super::render::write_figure_png(&fig, (1600, 900), path, "--png")
 }

@@ -31,6 +31,10 @@ use super::vehicle::{Bank, Drag};
 /// At most this many runs in one Monte Carlo.
 pub const MAX_RUNS: usize = 1_000_000;
 
+/// The most worker threads a Monte Carlo is flown on (the command line's `--threads`, the
+/// Python package's `threads`).
+pub const MAX_THREADS: usize = 256;
+
 /// A distribution of an input's deviation from its nominal value.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Spread {
@@ -186,6 +190,13 @@ pub fn stream(seed: u64, index: usize) -> ChaCha8Rng {
 }
 
 impl Dispersions {
+    /// The Monte Carlo of `sc`: its `[dispersions]`, or the default spread ([`Dispersions::default_for`]).
+    pub fn of(sc: &Scenario) -> Self {
+        sc.dispersions
+            .clone()
+            .unwrap_or_else(|| Self::default_for(sc))
+    }
+
     /// The deviations of run `index`.
     pub fn draw(&self, index: usize) -> Draw {
         let mut rng = stream(self.seed, index);
